@@ -1,0 +1,7 @@
+add_subdirectory(common/config)
+add_subdirectory(common/vehicle)
+add_subdirectory(common/core)
+add_subdirectory(dds)
+add_subdirectory(runtime)
+add_subdirectory(demo)
+add_subdirectory(builtin)

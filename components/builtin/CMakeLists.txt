@@ -1,0 +1,3 @@
+add_library(mavstack_builtin builtin.cpp)
+add_library(mavstack::builtin ALIAS mavstack_builtin)
+target_link_libraries(mavstack_builtin PUBLIC mavstack::runtime PRIVATE mavstack::demo_nodes)

@@ -1,0 +1,24 @@
+// Every component type built into mavstack, registered explicitly: greppable, and nothing can be
+// dropped by the linker as self-registering static objects can be.
+#include "demo_nodes.hpp"
+#include "mavstack/runtime/component.hpp"
+
+namespace mavstack::runtime {
+void register_builtin_components(ComponentRegistry& registry) {
+  registry.add("demo_source", "synthetic 1 kHz ImuSample source (demo, benchmarks)",
+               &demo::load_demo_source_config, &demo::make_demo_source);
+  registry.add("latency_monitor", "rate, losses and latency of any stamped topic",
+               &demo::load_latency_monitor_config, &demo::make_latency_monitor);
+}
+}  // namespace mavstack::runtime
+
+namespace mavstack::runtime {
+const ComponentRegistry& builtin_registry() {
+  static const ComponentRegistry registry = [] {
+    ComponentRegistry r;
+    register_builtin_components(r);
+    return r;
+  }();
+  return registry;
+}
+}  // namespace mavstack::runtime

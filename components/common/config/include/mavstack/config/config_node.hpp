@@ -1,0 +1,113 @@
+#pragma once
+
+#include <cstddef>
+#include <initializer_list>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <yaml-cpp/node/node.h>
+
+namespace mavstack::config {
+
+/// A config problem located in its file, worded like a compiler error:
+///   "deploy/vehicles/firefly.yaml:23:9: rate_control.k_w: expected 3 numbers, got 2".
+/// Unknown parts are left out of what(): "file: reason" when the line is unknown (0),
+/// "file:line:column: reason" when the key path is empty (the root).
+class ConfigError : public std::runtime_error {
+ public:
+  ConfigError(std::string file, int line, int column, std::string key_path, std::string reason);
+
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }      // 1-based; 0 if unknown
+  int column() const { return column_; }  // 1-based; 0 if unknown
+  const std::string& key_path() const { return key_path_; }
+  const std::string& reason() const { return reason_; }
+
+ private:
+  std::string file_;
+  int line_;
+  int column_;
+  std::string key_path_;
+  std::string reason_;
+};
+
+/// A read-only view of one YAML node that knows its file and dotted key path ("a.b[2].c"), so
+/// every lookup or conversion failure throws a ConfigError pointing at the offending text.
+/// Holds a const YAML::Node: non-const yaml-cpp lookups insert missing keys, and
+/// YAML::Node::operator= rewrites the shared tree, so ConfigNode is copyable but not assignable.
+class ConfigNode {
+ public:
+  /// Parses a whole file. @throws ConfigError if it cannot be read, is not valid YAML (with
+  /// yaml-cpp's line/column) or repeats a key within one map (yaml-cpp keeps both silently).
+  static ConfigNode load_file(const std::string& path);
+  /// Same as load_file for in-memory text; `name` stands in for the file name in errors.
+  static ConfigNode load_string(const std::string& text, const std::string& name);
+
+  const std::string& file() const { return file_; }
+  const std::string& key_path() const { return path_; }  // empty at the root
+  int line() const { return line_; }                     // 1-based; 0 if unknown
+  int column() const { return column_; }                 // 1-based; 0 if unknown
+
+  bool is_map() const;
+  bool is_sequence() const;
+  bool is_scalar() const;
+  bool is_null() const;
+  std::size_t size() const;  // sequence length or map size; 0 otherwise
+
+  bool has(const std::string& key) const;  // false if this is not a map
+  /// @throws ConfigError at this node if it is not a map or has no `key`.
+  ConfigNode child(const std::string& key) const;
+  /// @throws ConfigError at this node if it is not a sequence or i is out of range.
+  ConfigNode at(std::size_t i) const;
+  /// Map keys in file order. @throws ConfigError if this is not a map.
+  std::vector<std::string> keys() const;
+
+  /// Converts this node. Supported T: double, float (finite), int, unsigned, std::int64_t,
+  /// std::uint64_t (integers written without fraction, range-checked), bool (true/false only),
+  /// std::string (any scalar), std::vector<double|int|std::string>, Eigen::Vector2d/3d/4d and
+  /// Eigen::Matrix3d (3 rows of 3 numbers, or 9 numbers row-major). Instantiated in the .cpp
+  /// only: any other T fails to link. @throws ConfigError naming what was expected and found.
+  template <class T>
+  T as() const;
+
+  template <class T>
+  T read_required(const std::string& key) const {
+    return child(key).as<T>();
+  }
+  /// Absent key: returns false and leaves *out untouched. Present (even if null): converts.
+  template <class T>
+  bool read_optional(const std::string& key, T* out) const {
+    if (!has(key)) {
+      return false;
+    }
+    *out = child(key).as<T>();
+    return true;
+  }
+
+  /// @throws ConfigError at the first key not in `known` (at that key's own line), or at this
+  /// node if it is not a map.
+  void reject_unknown_keys(std::initializer_list<std::string_view> known) const;
+  /// @throws ConfigError with path "<this>.key" unless `condition`; located at child `key` if
+  /// present, else at this node.
+  void check(bool condition, const std::string& key, const std::string& reason) const;
+  /// @throws ConfigError at this node.
+  [[noreturn]] void fail(const std::string& reason) const;
+
+ private:
+  template <class T>
+  struct Reader;  // one specialization per type supported by as<T>(), defined in the .cpp
+
+  ConfigNode(YAML::Node node, std::string file, std::string path, YAML::Mark mark);
+  static ConfigNode parse(const std::string& text, const std::string& name);
+  void check_unique_keys() const;  // recursive
+
+  const YAML::Node node_;
+  std::string file_;
+  std::string path_;
+  int line_;
+  int column_;
+};
+
+}  // namespace mavstack::config

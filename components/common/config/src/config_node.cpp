@@ -1,0 +1,470 @@
+#include "mavstack/config/config_node.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <utility>
+
+#include <yaml-cpp/yaml.h>
+#include <Eigen/Core>
+
+namespace mavstack::config {
+namespace {
+
+// yaml-cpp marks are 0-based and -1 when unknown; ConfigError uses 1-based and 0.
+int one_based(int zero_based) { return zero_based >= 0 ? zero_based + 1 : 0; }
+
+std::string format_what(const std::string& file, int line, int column, const std::string& key_path,
+                        const std::string& reason) {
+  std::string text = file;
+  if (line > 0) {
+    text += ':' + std::to_string(line);
+    if (column > 0) {
+      text += ':' + std::to_string(column);
+    }
+  }
+  text += ": ";
+  if (!key_path.empty()) {
+    text += key_path + ": ";
+  }
+  return text + reason;
+}
+
+std::string join(const std::string& path, const std::string& key) {
+  return path.empty() ? key : path + '.' + key;
+}
+
+// A YAML 1.2 number, including the non-finite spellings .nan/.inf (so that they can be named
+// in "expected a finite number"). from_chars: locale-independent, rejects trailing text.
+std::optional<double> parse_number(std::string_view text) {
+  std::string_view digits = text;
+  bool negative = false;
+  if (!digits.empty() && (digits[0] == '+' || digits[0] == '-')) {
+    negative = digits[0] == '-';
+    digits.remove_prefix(1);
+  }
+  if (digits == ".nan" || digits == ".NaN" || digits == ".NAN") {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  if (digits == ".inf" || digits == ".Inf" || digits == ".INF") {
+    return negative ? -std::numeric_limits<double>::infinity()
+                    : std::numeric_limits<double>::infinity();
+  }
+  if (digits.empty() || digits[0] == '+' || digits[0] == '-') {
+    return std::nullopt;
+  }
+  double value = 0.0;
+  const char* end = digits.data() + digits.size();
+  const auto [ptr, ec] = std::from_chars(digits.data(), end, value);
+  if (ptr != end) {
+    return std::nullopt;
+  }
+  if (ec == std::errc::result_out_of_range) {
+    value = std::numeric_limits<double>::infinity();  // e.g. 1e999; reported as not finite
+  } else if (ec != std::errc{}) {
+    return std::nullopt;
+  }
+  return negative ? -value : value;
+}
+
+// What was found, for "expected X, got <describe>": numbers bare, other scalars quoted.
+std::string describe(const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Map:
+      return "a map";
+    case YAML::NodeType::Sequence:
+      return "a sequence";
+    case YAML::NodeType::Null:
+      return "null";
+    case YAML::NodeType::Scalar:
+      return parse_number(node.Scalar()) ? node.Scalar() : '\'' + node.Scalar() + '\'';
+    case YAML::NodeType::Undefined:
+      break;
+  }
+  return "nothing";
+}
+
+// Linear scan rather than operator[]: that throws on scalars and does not give the key's mark.
+YAML::const_iterator find_entry(const YAML::Node& map, const std::string& key) {
+  YAML::const_iterator it = map.begin();
+  for (; it != map.end(); ++it) {
+    if (it->first.IsScalar() && it->first.Scalar() == key) {
+      break;
+    }
+  }
+  return it;
+}
+
+double read_double(const ConfigNode& node, const YAML::Node& yaml) {
+  const std::optional<double> value = yaml.IsScalar() ? parse_number(yaml.Scalar()) : std::nullopt;
+  if (!value) {
+    node.fail("expected a number, got " + describe(yaml));
+  }
+  if (!std::isfinite(*value)) {
+    node.fail("expected a finite number, got " + yaml.Scalar());
+  }
+  return *value;
+}
+
+// Integers must be written as integers: 2.5 and 2.0 are both rejected, then range-checked.
+template <class T>
+T read_integer(const ConfigNode& node, const YAML::Node& yaml) {
+  if (!yaml.IsScalar()) {
+    node.fail("expected an integer, got " + describe(yaml));
+  }
+  std::string_view digits = yaml.Scalar();
+  bool negative = false;
+  if (!digits.empty() && (digits[0] == '+' || digits[0] == '-')) {
+    negative = digits[0] == '-';
+    digits.remove_prefix(1);
+  }
+  std::uint64_t magnitude = 0;
+  const char* end = digits.data() + digits.size();
+  const auto [ptr, ec] = std::from_chars(digits.data(), end, magnitude);
+  if (digits.empty() || ptr != end || ec == std::errc::invalid_argument) {
+    node.fail("expected an integer, got " + describe(yaml));
+  }
+  constexpr T kMin = std::numeric_limits<T>::min();
+  constexpr T kMax = std::numeric_limits<T>::max();
+  // |kMin| computed without overflowing T; 0 for unsigned types.
+  constexpr std::uint64_t kMinMagnitude =
+      std::numeric_limits<T>::is_signed ? static_cast<std::uint64_t>(-(kMin + 1)) + 1 : 0;
+  const bool in_range =
+      ec == std::errc{} &&
+      (negative ? magnitude <= kMinMagnitude : magnitude <= static_cast<std::uint64_t>(kMax));
+  if (!in_range) {
+    node.fail("expected an integer in [" + std::to_string(kMin) + ", " + std::to_string(kMax) +
+              "], got " + yaml.Scalar());
+  }
+  if (negative && magnitude > 0) {
+    // -(magnitude - 1) - 1 reaches kMin without overflow.
+    return static_cast<T>(-static_cast<std::int64_t>(magnitude - 1) - 1);
+  }
+  return static_cast<T>(magnitude);
+}
+
+template <class T>
+std::vector<T> read_vector(const ConfigNode& node, const YAML::Node& yaml) {
+  if (!yaml.IsSequence()) {
+    node.fail("expected a sequence, got " + describe(yaml));
+  }
+  std::vector<T> values;
+  values.reserve(node.size());
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    values.push_back(node.at(i).as<T>());
+  }
+  return values;
+}
+
+template <int N>
+Eigen::Matrix<double, N, 1> read_fixed(const ConfigNode& node, const YAML::Node& yaml) {
+  if (!yaml.IsSequence()) {
+    node.fail("expected a sequence of " + std::to_string(N) + " numbers, got " + describe(yaml));
+  }
+  if (node.size() != static_cast<std::size_t>(N)) {
+    node.fail("expected " + std::to_string(N) + " numbers, got " + std::to_string(node.size()));
+  }
+  Eigen::Matrix<double, N, 1> values;
+  for (int i = 0; i < N; ++i) {
+    values(i) = node.at(static_cast<std::size_t>(i)).as<double>();
+  }
+  return values;
+}
+
+}  // namespace
+
+ConfigError::ConfigError(std::string file, int line, int column, std::string key_path,
+                         std::string reason)
+    : std::runtime_error(format_what(file, line, column, key_path, reason)),
+      file_(std::move(file)),
+      line_(line),
+      column_(line > 0 ? column : 0),
+      key_path_(std::move(key_path)),
+      reason_(std::move(reason)) {}
+
+ConfigNode::ConfigNode(YAML::Node node, std::string file, std::string path, YAML::Mark mark)
+    : node_(std::move(node)),
+      file_(std::move(file)),
+      path_(std::move(path)),
+      line_(one_based(mark.line)),
+      column_(line_ > 0 ? one_based(mark.column) : 0) {}
+
+ConfigNode ConfigNode::parse(const std::string& text, const std::string& name) {
+  // Initialized once: assigning to a YAML::Node that refers to a tree rewrites that tree.
+  const YAML::Node root = [&] {
+    try {
+      return YAML::Load(text);
+    } catch (const YAML::Exception& e) {
+      throw ConfigError(name, one_based(e.mark.line), one_based(e.mark.column), "",
+                        "invalid YAML: " + e.msg);
+    }
+  }();
+  ConfigNode node(root, name, "", root.Mark());
+  node.check_unique_keys();
+  return node;
+}
+
+ConfigNode ConfigNode::load_file(const std::string& path) {
+  std::error_code ignored;
+  if (std::filesystem::is_directory(path, ignored)) {
+    throw ConfigError(path, 0, 0, "", "cannot read file: is a directory");
+  }
+  errno = 0;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    const int error = errno;
+    throw ConfigError(path, 0, 0, "",
+                      std::string("cannot open file") +
+                          (error != 0 ? std::string(": ") + std::strerror(error) : ""));
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse(text.str(), path);
+}
+
+ConfigNode ConfigNode::load_string(const std::string& text, const std::string& name) {
+  return parse(text, name);
+}
+
+void ConfigNode::check_unique_keys() const {
+  if (node_.IsMap()) {
+    std::map<std::string, int> first_line;
+    for (auto it = node_.begin(); it != node_.end(); ++it) {
+      const YAML::Mark mark = it->first.Mark();
+      if (!it->first.IsScalar()) {
+        throw ConfigError(file_, one_based(mark.line), one_based(mark.column), path_,
+                          "map keys must be scalars, got " + describe(it->first));
+      }
+      const std::string& key = it->first.Scalar();
+      const auto [previous, inserted] = first_line.emplace(key, one_based(mark.line));
+      if (!inserted) {
+        throw ConfigError(
+            file_, one_based(mark.line), one_based(mark.column), path_,
+            "duplicate key '" + key + "' (first at line " + std::to_string(previous->second) + ")");
+      }
+      child(key).check_unique_keys();
+    }
+  } else if (node_.IsSequence()) {
+    for (std::size_t i = 0; i < size(); ++i) {
+      at(i).check_unique_keys();
+    }
+  }
+}
+
+bool ConfigNode::is_map() const { return node_.IsMap(); }
+bool ConfigNode::is_sequence() const { return node_.IsSequence(); }
+bool ConfigNode::is_scalar() const { return node_.IsScalar(); }
+bool ConfigNode::is_null() const { return node_.IsNull(); }
+
+std::size_t ConfigNode::size() const {
+  return node_.IsMap() || node_.IsSequence() ? node_.size() : 0;
+}
+
+bool ConfigNode::has(const std::string& key) const {
+  return node_.IsMap() && find_entry(node_, key) != node_.end();
+}
+
+ConfigNode ConfigNode::child(const std::string& key) const {
+  if (!node_.IsMap()) {
+    fail("expected a map with key '" + key + "', got " + describe(node_));
+  }
+  const YAML::const_iterator entry = find_entry(node_, key);
+  if (entry == node_.end()) {
+    fail("missing required key '" + key + "'");
+  }
+  // An empty value's mark points at the next token, possibly lines below; the key is exact.
+  const YAML::Mark mark = entry->second.IsNull() ? entry->first.Mark() : entry->second.Mark();
+  return ConfigNode(entry->second, file_, join(path_, key), mark);
+}
+
+ConfigNode ConfigNode::at(std::size_t i) const {
+  if (!node_.IsSequence()) {
+    fail("expected a sequence, got " + describe(node_));
+  }
+  if (i >= node_.size()) {
+    fail("index " + std::to_string(i) + " out of range for a sequence of " +
+         std::to_string(node_.size()));
+  }
+  const YAML::Node element = node_[i];
+  return ConfigNode(element, file_, path_ + '[' + std::to_string(i) + ']', element.Mark());
+}
+
+std::vector<std::string> ConfigNode::keys() const {
+  if (!node_.IsMap()) {
+    fail("expected a map, got " + describe(node_));
+  }
+  std::vector<std::string> result;
+  for (auto it = node_.begin(); it != node_.end(); ++it) {
+    result.push_back(it->first.Scalar());
+  }
+  return result;
+}
+
+void ConfigNode::reject_unknown_keys(std::initializer_list<std::string_view> known) const {
+  if (!node_.IsMap()) {
+    fail("expected a map, got " + describe(node_));
+  }
+  for (auto it = node_.begin(); it != node_.end(); ++it) {
+    const std::string& key = it->first.Scalar();
+    if (std::find(known.begin(), known.end(), key) != known.end()) {
+      continue;
+    }
+    std::string list;
+    for (const std::string_view name : known) {
+      list += (list.empty() ? "" : ", ") + std::string(name);
+    }
+    const YAML::Mark mark = it->first.Mark();
+    throw ConfigError(file_, one_based(mark.line), one_based(mark.column), path_,
+                      "unknown key '" + key + "' (known: " + (list.empty() ? "none" : list) + ")");
+  }
+}
+
+void ConfigNode::check(bool condition, const std::string& key, const std::string& reason) const {
+  if (condition) {
+    return;
+  }
+  if (has(key)) {
+    child(key).fail(reason);
+  }
+  throw ConfigError(file_, line_, column_, join(path_, key), reason);
+}
+
+void ConfigNode::fail(const std::string& reason) const {
+  throw ConfigError(file_, line_, column_, path_, reason);
+}
+
+// as<T>: each Reader is a nested class, so it may read node_.
+template <class T>
+T ConfigNode::as() const {
+  return Reader<T>::read(*this);
+}
+
+template <>
+struct ConfigNode::Reader<double> {
+  static double read(const ConfigNode& n) { return read_double(n, n.node_); }
+};
+template <>
+struct ConfigNode::Reader<float> {
+  static float read(const ConfigNode& n) {
+    const double value = read_double(n, n.node_);
+    if (std::abs(value) > static_cast<double>(std::numeric_limits<float>::max())) {
+      n.fail("expected a number within float range, got " + n.node_.Scalar());
+    }
+    return static_cast<float>(value);
+  }
+};
+template <>
+struct ConfigNode::Reader<int> {
+  static int read(const ConfigNode& n) { return read_integer<int>(n, n.node_); }
+};
+template <>
+struct ConfigNode::Reader<unsigned> {
+  static unsigned read(const ConfigNode& n) { return read_integer<unsigned>(n, n.node_); }
+};
+template <>
+struct ConfigNode::Reader<std::int64_t> {
+  static std::int64_t read(const ConfigNode& n) { return read_integer<std::int64_t>(n, n.node_); }
+};
+template <>
+struct ConfigNode::Reader<std::uint64_t> {
+  static std::uint64_t read(const ConfigNode& n) { return read_integer<std::uint64_t>(n, n.node_); }
+};
+template <>
+struct ConfigNode::Reader<bool> {
+  // YAML 1.1's yes/no/on/off are rejected: "no" silently meaning false is a classic trap.
+  static bool read(const ConfigNode& n) {
+    if (n.node_.IsScalar() && (n.node_.Scalar() == "true" || n.node_.Scalar() == "false")) {
+      return n.node_.Scalar() == "true";
+    }
+    n.fail("expected true or false, got " + describe(n.node_));
+  }
+};
+template <>
+struct ConfigNode::Reader<std::string> {
+  static std::string read(const ConfigNode& n) {
+    if (!n.node_.IsScalar()) {
+      n.fail("expected a string, got " + describe(n.node_));
+    }
+    return n.node_.Scalar();
+  }
+};
+template <>
+struct ConfigNode::Reader<std::vector<double>> {
+  static std::vector<double> read(const ConfigNode& n) { return read_vector<double>(n, n.node_); }
+};
+template <>
+struct ConfigNode::Reader<std::vector<int>> {
+  static std::vector<int> read(const ConfigNode& n) { return read_vector<int>(n, n.node_); }
+};
+template <>
+struct ConfigNode::Reader<std::vector<std::string>> {
+  static std::vector<std::string> read(const ConfigNode& n) {
+    return read_vector<std::string>(n, n.node_);
+  }
+};
+template <>
+struct ConfigNode::Reader<Eigen::Vector2d> {
+  static Eigen::Vector2d read(const ConfigNode& n) { return read_fixed<2>(n, n.node_); }
+};
+template <>
+struct ConfigNode::Reader<Eigen::Vector3d> {
+  static Eigen::Vector3d read(const ConfigNode& n) { return read_fixed<3>(n, n.node_); }
+};
+template <>
+struct ConfigNode::Reader<Eigen::Vector4d> {
+  static Eigen::Vector4d read(const ConfigNode& n) { return read_fixed<4>(n, n.node_); }
+};
+template <>
+struct ConfigNode::Reader<Eigen::Matrix3d> {
+  // Either 3 rows of 3 numbers, [[a, b, c], [d, e, f], [g, h, i]], or 9 numbers row-major.
+  static Eigen::Matrix3d read(const ConfigNode& n) {
+    if (!n.node_.IsSequence()) {
+      n.fail("expected a 3x3 matrix (3 rows of 3 numbers, or 9 numbers), got " + describe(n.node_));
+    }
+    Eigen::Matrix3d matrix;
+    if (n.size() > 0 && n.at(0).is_sequence()) {
+      if (n.size() != 3) {
+        n.fail("expected 3 rows of 3 numbers, got " + std::to_string(n.size()) +
+               (n.size() == 1 ? " row" : " rows"));
+      }
+      for (int r = 0; r < 3; ++r) {
+        matrix.row(r) = n.at(static_cast<std::size_t>(r)).as<Eigen::Vector3d>().transpose();
+      }
+      return matrix;
+    }
+    if (n.size() != 9) {
+      n.fail("expected 9 numbers or 3 rows of 3 numbers, got " + std::to_string(n.size()));
+    }
+    for (int i = 0; i < 9; ++i) {
+      matrix(i / 3, i % 3) = n.at(static_cast<std::size_t>(i)).as<double>();
+    }
+    return matrix;
+  }
+};
+
+template double ConfigNode::as<double>() const;
+template float ConfigNode::as<float>() const;
+template int ConfigNode::as<int>() const;
+template unsigned ConfigNode::as<unsigned>() const;
+template std::int64_t ConfigNode::as<std::int64_t>() const;
+template std::uint64_t ConfigNode::as<std::uint64_t>() const;
+template bool ConfigNode::as<bool>() const;
+template std::string ConfigNode::as<std::string>() const;
+template std::vector<double> ConfigNode::as<std::vector<double>>() const;
+template std::vector<int> ConfigNode::as<std::vector<int>>() const;
+template std::vector<std::string> ConfigNode::as<std::vector<std::string>>() const;
+template Eigen::Vector2d ConfigNode::as<Eigen::Vector2d>() const;
+template Eigen::Vector3d ConfigNode::as<Eigen::Vector3d>() const;
+template Eigen::Vector4d ConfigNode::as<Eigen::Vector4d>() const;
+template Eigen::Matrix3d ConfigNode::as<Eigen::Matrix3d>() const;
+
+}  // namespace mavstack::config

@@ -1,0 +1,14 @@
+# components/common/vehicle/CMakeLists.txt
+add_library(mavstack_vehicle src/vehicle_description.cpp)
+add_library(mavstack::vehicle ALIAS mavstack_vehicle)
+target_include_directories(mavstack_vehicle PUBLIC include)
+target_link_libraries(mavstack_vehicle PUBLIC Eigen3::Eigen PRIVATE mavstack::config)
+
+if(MAVSTACK_BUILD_TESTS)
+  add_executable(vehicle_test test/vehicle_description_test.cpp)
+  # The test builds ConfigNodes itself and catches ConfigError, so it links config directly.
+  target_link_libraries(vehicle_test PRIVATE mavstack::vehicle mavstack::config GTest::gtest_main)
+  # Where the shipped deploy/vehicles/*.yaml files are.
+  target_compile_definitions(vehicle_test PRIVATE MAVSTACK_SOURCE_DIR="${MAVSTACK_SOURCE_DIR}")
+  gtest_discover_tests(vehicle_test)
+endif()

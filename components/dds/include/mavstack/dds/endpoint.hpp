@@ -1,0 +1,110 @@
+#pragma once
+// Typed writers and readers over a type-erased core (src/endpoint.cpp holds all Fast DDS code).
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <string_view>
+
+#include "mavstack/dds/participant.hpp"
+#include "mavstack/dds/topic_catalog.hpp"
+#include "mavstack/msg/type_table.hpp"
+
+namespace mavstack::dds {
+struct EndpointOptions {
+  std::string topic_suffix;  // appended to the DDS name: a second instance of a topic ("/echo", "/uav2")
+  std::string qos_profile;   // overrides the catalog's profile (tests, tuning); empty: catalog
+};
+
+struct SampleInfo {
+  std::uint64_t source_timestamp_ns{0};     // DDS write time (writer's clock)
+  std::uint64_t reception_timestamp_ns{0};  // DDS reception time
+};
+
+struct EndpointCounters {
+  std::uint64_t samples{0};          // written or received
+  std::uint64_t deadline_misses{0};  // offered / requested deadline missed
+  std::uint64_t lost{0};             // reader: samples known lost (sequence gaps reported by DDS)
+  std::uint64_t incompatible_qos{0};
+};
+
+namespace detail {
+class WriterCore {
+ public:
+  WriterCore(Participant& participant, std::string_view topic_key, const msg::TypeEntry& type,
+             const EndpointOptions& options);
+  ~WriterCore();
+  bool write(const void* sample);
+  int matched() const;
+  bool wait_for_matched(int count, double timeout_s) const;
+  const TopicInfo& topic() const;
+  const std::string& dds_name() const;
+  EndpointCounters counters() const;
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+class ReaderCore {
+ public:
+  using Callback = std::function<void(const void* sample, const SampleInfo& info)>;
+  ReaderCore(Participant& participant, std::string_view topic_key, const msg::TypeEntry& type,
+             const EndpointOptions& options, Callback callback);
+  ~ReaderCore();
+  int matched() const;
+  bool wait_for_matched(int count, double timeout_s) const;
+  const TopicInfo& topic() const;
+  const std::string& dds_name() const;
+  EndpointCounters counters() const;
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+}  // namespace detail
+
+/// Writes T on a catalog topic with the topic's QoS. write() is thread-safe.
+/// @throws std::runtime_error naming topic and entity if creation fails, or if T is not the topic's type.
+template <class T>
+class Writer {
+ public:
+  Writer(Participant& participant, std::string_view topic_key, const EndpointOptions& options = {})
+      : core_(participant, topic_key, msg::type_entry<T>(), options) {}
+  bool write(const T& sample) { return core_.write(&sample); }
+  /// Numbers the sample (header.seq = 1, 2, ...) and writes it.
+  bool publish(T& sample) {
+    sample.header().seq(++seq_);
+    return core_.write(&sample);
+  }
+  int matched() const { return core_.matched(); }
+  /// Waits for `count` matched readers: discovery can take seconds, so never sleep instead.
+  bool wait_for_matched(int count, double timeout_s) const { return core_.wait_for_matched(count, timeout_s); }
+  const TopicInfo& topic() const { return core_.topic(); }
+  EndpointCounters counters() const { return core_.counters(); }
+
+ private:
+  detail::WriterCore core_;
+  std::uint64_t seq_{0};
+};
+
+/// Calls `callback` on the DDS listener thread for every received sample of a catalog topic.
+template <class T>
+class Reader {
+ public:
+  using Callback = std::function<void(const T&, const SampleInfo&)>;
+  Reader(Participant& participant, std::string_view topic_key, Callback callback,
+         const EndpointOptions& options = {})
+      : core_(participant, topic_key, msg::type_entry<T>(), options,
+              [cb = std::move(callback)](const void* sample, const SampleInfo& info) {
+                cb(*static_cast<const T*>(sample), info);
+              }) {}
+  int matched() const { return core_.matched(); }
+  bool wait_for_matched(int count, double timeout_s) const { return core_.wait_for_matched(count, timeout_s); }
+  const TopicInfo& topic() const { return core_.topic(); }
+  EndpointCounters counters() const { return core_.counters(); }
+
+ private:
+  detail::ReaderCore core_;
+};
+}  // namespace mavstack::dds

@@ -1,0 +1,59 @@
+#pragma once
+// One DomainParticipant per process, created from a named participant profile of the mavstack XML
+// profiles file. No Fast DDS header here: including them costs seconds per translation unit.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace mavstack::dds {
+struct ParticipantOptions {
+  int domain_id{-1};                          // -1: default_domain_id()
+  std::string name{"mavstack"};               // shown in discovery and in QoS reports
+  std::string profile{"mavstack_localhost"};  // participant profile in the XML file
+  std::string qos_file;                       // empty: default_qos_file()
+};
+
+/// $MAVSTACK_QOS_FILE if set, else deploy/qos/mavstack_profiles.xml of the installed or source tree.
+std::string default_qos_file();
+/// $MAVSTACK_DOMAIN_ID if set (0..232), else 0.
+int default_domain_id();
+
+/// The effective QoS of a topic's writer and reader (profile from the XML file plus the rate-derived
+/// deadline), e.g. "{reliability: BEST_EFFORT, durability: VOLATILE, deadline: 20 ms, history: KEEP_LAST 1}".
+/// @throws std::runtime_error if the file or the profile cannot be loaded.
+struct TopicInfo;
+std::string describe_topic_qos(const TopicInfo& topic, const std::string& qos_file = {});
+
+/// A QoS incompatibility seen by one of this participant's endpoints, with both sides' settings.
+struct QosProblem {
+  std::string topic;
+  std::string policy;       // e.g. "RELIABILITY"
+  std::string local;        // this side's settings
+  std::string remote;       // the other side's settings as discovered ("unknown" if not yet discovered)
+  std::string text;         // the full report, as logged
+};
+
+class Participant {
+ public:
+  /// @throws std::runtime_error naming the file, profile or domain that failed.
+  explicit Participant(const ParticipantOptions& options = {});
+  ~Participant();
+  Participant(const Participant&) = delete;
+  Participant& operator=(const Participant&) = delete;
+
+  int domain_id() const;
+  const std::string& name() const;
+  const std::string& qos_file() const;
+  /// Number of remote participants currently discovered.
+  int discovered_participants() const;
+  /// Incompatible-QoS reports so far (also logged as errors when they happen).
+  std::vector<QosProblem> qos_problems() const;
+
+  struct Impl;
+  Impl& impl() { return *impl_; }
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+}  // namespace mavstack::dds

@@ -1,0 +1,82 @@
+#pragma once
+// A component is "load config, build the pure core, wire readers to core calls, publish outputs".
+// The host process creates components by type name from a process file, so the same components run
+// one per process or several in one process (composition) with no code change.
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace mavstack::config {
+class ConfigNode;
+}
+namespace mavstack::dds {
+class Participant;
+}
+
+namespace mavstack::runtime {
+struct ComponentHealth {
+  int level{0};          // 0 ok, 1 warn, 2 error (msg::StatusLevel)
+  std::string message;
+  std::vector<std::pair<std::string, std::uint64_t>> counters;
+  bool finished{false};  // done with its job (e.g. a bounded source): the host may exit
+};
+
+class Component {
+ public:
+  virtual ~Component() = default;
+  /// Called once every component of the process exists; start threads here, not in the constructor.
+  virtual void start() {}
+  /// Stop producing; the host calls it in reverse order of creation, before destruction.
+  virtual void stop() {}
+  virtual ComponentHealth health() const { return {}; }
+};
+
+struct ComponentContext {
+  std::string instance_name;
+  std::string process_name;
+  dds::Participant& participant;
+};
+
+/// Component types by name. load() validates a component's config before any DDS entity exists;
+/// make() builds it from the validated config.
+class ComponentRegistry {
+ public:
+  struct Entry {
+    std::string type;
+    std::string description;
+    std::function<std::shared_ptr<const void>(const config::ConfigNode&)> load;
+    std::function<std::unique_ptr<Component>(const ComponentContext&, const void* config)> make;
+  };
+
+  template <class Config>
+  void add(std::string type, std::string description, Config (*load)(const config::ConfigNode&),
+           std::unique_ptr<Component> (*make)(const ComponentContext&, const Config&)) {
+    Entry e;
+    e.type = std::move(type);
+    e.description = std::move(description);
+    e.load = [load](const config::ConfigNode& node) -> std::shared_ptr<const void> {
+      return std::make_shared<const Config>(load(node));
+    };
+    e.make = [make](const ComponentContext& ctx, const void* cfg) {
+      return make(ctx, *static_cast<const Config*>(cfg));
+    };
+    add_entry(std::move(e));
+  }
+  const Entry* find(std::string_view type) const;
+  std::vector<std::string> types() const;
+  const std::vector<Entry>& entries() const { return entries_; }
+
+ private:
+  void add_entry(Entry entry);
+  std::vector<Entry> entries_;
+};
+
+/// Every component type built into mavstack, in one greppable list (components/runtime/src/builtin.cpp).
+void register_builtin_components(ComponentRegistry& registry);
+/// The registry with the built-ins.
+const ComponentRegistry& builtin_registry();
+}  // namespace mavstack::runtime

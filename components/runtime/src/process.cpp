@@ -1,0 +1,162 @@
+#include "mavstack/runtime/process.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <set>
+#include <stdexcept>
+#include <thread>
+
+#include "mavstack/common/clock.hpp"
+#include "mavstack/common/log.hpp"
+#include "mavstack/config/config_node.hpp"
+#include "mavstack/dds/endpoint.hpp"
+#include "mavstack/dds/participant.hpp"
+#include "mavstack/msg/status.h"
+
+namespace mavstack::runtime {
+namespace {
+std::string join(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+  return s;
+}
+bool is_identifier(const std::string& s) {
+  if (s.empty()) return false;
+  for (char c : s) {
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) return false;
+  }
+  return true;
+}
+}  // namespace
+
+ProcessSpec load_process_spec(const config::ConfigNode& root, const ComponentRegistry& registry) {
+  ProcessSpec spec;
+  spec.file = root.file();
+  root.reject_unknown_keys({"process", "components"});
+  const config::ConfigNode proc = root.child("process");
+  proc.reject_unknown_keys({"name", "domain_id", "participant_profile", "qos_file", "duration_s", "status_period_s"});
+  spec.name = proc.read_required<std::string>("name");
+  proc.check(is_identifier(spec.name), "name", "expected letters, digits, '_' or '-'");
+  proc.read_optional("domain_id", &spec.domain_id);
+  proc.check(spec.domain_id >= -1 && spec.domain_id <= 232, "domain_id", "must be in 0..232");
+  proc.read_optional("participant_profile", &spec.participant_profile);
+  if (proc.read_optional("qos_file", &spec.qos_file) && !spec.qos_file.empty() &&
+      std::filesystem::path(spec.qos_file).is_relative()) {
+    spec.qos_file = (std::filesystem::path(root.file()).parent_path() / spec.qos_file).lexically_normal().string();
+  }
+  proc.read_optional("duration_s", &spec.duration_s);
+  proc.check(spec.duration_s >= 0.0, "duration_s", "must be >= 0 (0: run until stopped)");
+  proc.read_optional("status_period_s", &spec.status_period_s);
+  proc.check(spec.status_period_s > 0.0, "status_period_s", "must be > 0");
+
+  const config::ConfigNode list = root.child("components");
+  if (!list.is_sequence() || list.size() == 0) list.fail("expected a non-empty list of components");
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const config::ConfigNode c = list.at(i);
+    c.reject_unknown_keys({"name", "type", "config", "config_file"});
+    ComponentSpec cs;
+    cs.name = c.read_required<std::string>("name");
+    c.check(is_identifier(cs.name), "name", "expected letters, digits, '_' or '-'");
+    c.check(names.insert(cs.name).second, "name", "component name '" + cs.name + "' is used twice");
+    cs.type = c.read_required<std::string>("type");
+    cs.entry = registry.find(cs.type);
+    c.check(cs.entry != nullptr, "type",
+            "unknown component type '" + cs.type + "' (known: " + join(registry.types()) + ")");
+    c.check(!(c.has("config") && c.has("config_file")), "config_file", "give either config or config_file, not both");
+    if (c.has("config_file")) {
+      std::string path = c.read_required<std::string>("config_file");
+      if (std::filesystem::path(path).is_relative()) {
+        path = (std::filesystem::path(root.file()).parent_path() / path).lexically_normal().string();
+      }
+      cs.config = cs.entry->load(config::ConfigNode::load_file(path));
+    } else if (c.has("config")) {
+      cs.config = cs.entry->load(c.child("config"));
+    } else {
+      cs.config = cs.entry->load(config::ConfigNode::load_string("{}", root.file() + " (" + cs.name + " defaults)"));
+    }
+    spec.components.push_back(std::move(cs));
+  }
+  return spec;
+}
+
+ProcessSpec load_process_file(const std::string& path, const ComponentRegistry& registry) {
+  return load_process_spec(config::ConfigNode::load_file(path), registry);
+}
+
+namespace {
+void publish_status(dds::Writer<msg::ComponentStatus>& writer, const ProcessSpec& spec, const ComponentSpec& c,
+                    const ComponentHealth& h) {
+  msg::ComponentStatus s;
+  const std::uint64_t now = clock::now_ns();
+  s.header().stamp_ns(now);
+  s.header().sample_stamp_ns(now);
+  s.component_name(c.name.substr(0, 64));
+  s.process_name(spec.name.substr(0, 64));
+  s.pid(static_cast<std::uint32_t>(::getpid()));
+  s.level(h.level >= 2 ? msg::STATUS_ERROR : h.level == 1 ? msg::STATUS_WARN : msg::STATUS_OK);
+  s.message(h.message.substr(0, 256));
+  for (const auto& [name, value] : h.counters) {
+    if (s.counters().size() >= 32) break;
+    msg::StatusCounter counter;
+    counter.name(name.substr(0, 32));
+    counter.value(value);
+    s.counters().push_back(counter);
+  }
+  writer.publish(s);
+}
+}  // namespace
+
+ProcessResult run_process(const ProcessSpec& spec, const std::atomic<bool>& stop) {
+  dds::ParticipantOptions popts;
+  popts.domain_id = spec.domain_id;
+  popts.name = spec.name;
+  popts.profile = spec.participant_profile;
+  popts.qos_file = spec.qos_file;
+  dds::Participant participant(popts);
+  dds::Writer<msg::ComponentStatus> status(participant, "status");
+
+  std::vector<std::unique_ptr<Component>> components;
+  for (const ComponentSpec& c : spec.components) {
+    try {
+      components.push_back(c.entry->make(ComponentContext{c.name, spec.name, participant}, c.config.get()));
+    } catch (const std::exception& e) {
+      throw std::runtime_error("component '" + c.name + "' (" + c.type + "): " + e.what());
+    }
+  }
+  log::info(spec.name, "domain " + std::to_string(participant.domain_id()) + ", " +
+                           std::to_string(components.size()) + " component(s), QoS from " + participant.qos_file());
+  for (auto& c : components) c->start();
+
+  const std::uint64_t t0 = clock::now_ns();
+  const auto status_period_ns = static_cast<std::uint64_t>(spec.status_period_s * 1e9);
+  std::uint64_t next_status = t0;
+  while (!stop.load()) {
+    const std::uint64_t now = clock::now_ns();
+    bool all_finished = true;
+    const bool send = now >= next_status;
+    for (std::size_t i = 0; i < components.size(); ++i) {
+      const ComponentHealth h = components[i]->health();
+      all_finished = all_finished && h.finished;
+      if (send) publish_status(status, spec, spec.components[i], h);
+    }
+    if (send) next_status += status_period_ns;
+    if (all_finished) break;
+    if (spec.duration_s > 0.0 && static_cast<double>(now - t0) * 1e-9 >= spec.duration_s) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+
+  ProcessResult result;
+  for (auto it = components.rbegin(); it != components.rend(); ++it) (*it)->stop();
+  for (std::size_t i = 0; i < components.size(); ++i) {
+    ComponentHealth h = components[i]->health();
+    publish_status(status, spec, spec.components[i], h);
+    if (h.level >= 2) result.exit_code = 1;
+    result.components.push_back({spec.components[i].name, spec.components[i].type, std::move(h)});
+  }
+  while (!components.empty()) components.pop_back();  // reverse order of creation
+  return result;
+}
+}  // namespace mavstack::runtime

@@ -1,0 +1,34 @@
+#pragma once
+// Every topic type once, type-erased, so that the DDS runtime, the recorder and the tools handle any
+// mavstack message without including Fast DDS headers (they cost seconds per translation unit).
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace eprosima::fastdds::dds {
+class TopicDataType;
+}
+
+namespace mavstack::msg {
+class StampHeader;
+
+struct TypeEntry {
+  const char* name;        // fully qualified IDL name, e.g. "mavstack::msg::ImuSample"
+  const char* idl_family;  // the idl/mavstack/msg/<family>.idl that defines it
+  eprosima::fastdds::dds::TopicDataType* (*create_type_support)();  // caller owns (TypeSupport takes it)
+  const StampHeader& (*header_of)(const void* sample);
+  StampHeader& (*mutable_header_of)(void* sample);
+};
+
+/// All topic types, in IDL order.
+const std::vector<TypeEntry>& type_table();
+/// nullptr if unknown.
+const TypeEntry* find_type(std::string_view name);
+/// Compile-time lookup; specialized for every topic type in type_table.cpp (a link error otherwise).
+template <class T>
+const TypeEntry& type_entry();
+
+/// Self-contained IDL for one family: header.idl and the family's text with preprocessor lines
+/// removed, as Foxglove's OMG IDL parser and MCAP 'omgidl' schemas want it.
+std::string self_contained_idl(std::string_view family);
+}  // namespace mavstack::msg

@@ -1,0 +1,92 @@
+#include "mavstack/msg/type_table.hpp"
+
+#include <sstream>
+
+#include "mavstack/msg/controlPubSubTypes.h"
+#include "mavstack/msg/embedded.hpp"
+#include "mavstack/msg/sensorsPubSubTypes.h"
+#include "mavstack/msg/statePubSubTypes.h"
+#include "mavstack/msg/statusPubSubTypes.h"
+#include "mavstack/msg/trajectoryPubSubTypes.h"
+
+namespace mavstack::msg {
+namespace {
+template <class T, class PubSub>
+TypeEntry make_entry(const char* name, const char* family) {
+  return TypeEntry{
+      name, family, []() -> eprosima::fastdds::dds::TopicDataType* { return new PubSub(); },
+      [](const void* s) -> const StampHeader& { return static_cast<const T*>(s)->header(); },
+      [](void* s) -> StampHeader& { return static_cast<T*>(s)->header(); }};
+}
+}  // namespace
+
+#define MAVSTACK_TYPES(X)                           \
+  X(ImuSample, sensors)                             \
+  X(PoseMeasurement, sensors)                       \
+  X(RotorSpeeds, sensors)                           \
+  X(GroundTruth, sensors)                           \
+  X(VehicleState, state)                            \
+  X(RateThrustCommand, control)                     \
+  X(AngularAccelThrust, control)                    \
+  X(RotorCommand, control)                          \
+  X(RotorFailureSet, control)                       \
+  X(Trajectory, trajectory)                         \
+  X(TrajectoryRequest, trajectory)                  \
+  X(TrajectoryReply, trajectory)                    \
+  X(ComponentStatus, status)
+
+const std::vector<TypeEntry>& type_table() {
+#define MAVSTACK_ENTRY(T, F) make_entry<T, T##PubSubType>("mavstack::msg::" #T, #F),
+  static const std::vector<TypeEntry> table{MAVSTACK_TYPES(MAVSTACK_ENTRY)};
+#undef MAVSTACK_ENTRY
+  return table;
+}
+
+const TypeEntry* find_type(std::string_view name) {
+  for (const TypeEntry& e : type_table()) {
+    if (name == e.name) return &e;
+  }
+  return nullptr;
+}
+
+#define MAVSTACK_SPECIALIZE(T, F)                                      \
+  template <>                                                          \
+  const TypeEntry& type_entry<T>() {                                   \
+    static const TypeEntry& e = *find_type("mavstack::msg::" #T);      \
+    return e;                                                          \
+  }
+MAVSTACK_TYPES(MAVSTACK_SPECIALIZE)
+#undef MAVSTACK_SPECIALIZE
+
+namespace {
+const char* family_text(std::string_view family) {
+  if (family == "header") return embedded::k_header_idl;
+  if (family == "sensors") return embedded::k_sensors_idl;
+  if (family == "state") return embedded::k_state_idl;
+  if (family == "control") return embedded::k_control_idl;
+  if (family == "trajectory") return embedded::k_trajectory_idl;
+  if (family == "status") return embedded::k_status_idl;
+  return nullptr;
+}
+
+void append_without_preprocessor(const char* text, std::string* out) {
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto first = line.find_first_not_of(" \t");
+    if (first != std::string::npos && line[first] == '#') continue;
+    *out += line;
+    *out += '\n';
+  }
+}
+}  // namespace
+
+std::string self_contained_idl(std::string_view family) {
+  const char* text = family_text(family);
+  if (text == nullptr) return {};
+  std::string out;
+  if (family != "header") append_without_preprocessor(embedded::k_header_idl, &out);
+  append_without_preprocessor(text, &out);
+  return out;
+}
+}  // namespace mavstack::msg

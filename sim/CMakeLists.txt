@@ -1,0 +1,1 @@
+# Plant simulator: pure core + DDS node (issue: plant simulator). Nothing here yet.

@@ -1,0 +1,202 @@
+// mav: the mavstack command line.
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "mavstack/common/log.hpp"
+#include "mavstack/config/config_node.hpp"
+#include "mavstack/dds/participant.hpp"
+#include "mavstack/dds/topic_catalog.hpp"
+#include "mavstack/runtime/process.hpp"
+#include "mavstack/vehicle/vehicle_description.hpp"
+
+namespace {
+constexpr int kExitConfig = 2;
+std::atomic<bool> g_stop{false};
+
+void on_signal(int) { g_stop = true; }
+
+void install_signal_handlers() {
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+
+int usage(std::FILE* out, int code) {
+  std::fprintf(out,
+               "usage: mav <command> [args]\n"
+               "  topics [--json]                   every topic: DDS name, type, QoS, nominal rate\n"
+               "  run PROCESS.yaml [--domain N]     host the components of a process file (composition)\n"
+               "  check FILE.yaml...                validate process or vehicle files, exit 2 on the first error\n"
+               "  demo [--domain N]                 two processes: a 1 kHz source and a latency monitor\n"
+               "  components                        the component types this build knows\n"
+               "Environment: MAVSTACK_DOMAIN_ID, MAVSTACK_QOS_FILE, MAVSTACK_LOG_LEVEL.\n");
+  return code;
+}
+
+std::string json_escape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    if (c == '"' || c == '\\') o += '\\';
+    o += c;
+  }
+  return o;
+}
+
+int cmd_topics(const std::vector<std::string>& args) {
+  const bool json = !args.empty() && args[0] == "--json";
+  const auto& topics = mavstack::dds::TopicCatalog::builtin().topics();
+  if (json) std::printf("[\n");
+  for (std::size_t i = 0; i < topics.size(); ++i) {
+    const auto& t = topics[i];
+    const std::string qos = mavstack::dds::describe_topic_qos(t);
+    if (json) {
+      std::printf("  {\"topic\": \"%s\", \"dds_name\": \"%s\", \"type\": \"%s\", \"qos_profile\": \"%s\", "
+                  "\"qos\": \"%s\", \"rate_hz\": %g, \"from\": \"%s\", \"to\": \"%s\"}%s\n",
+                  t.key.c_str(), t.dds_name.c_str(), t.type.c_str(), t.qos_profile.c_str(), json_escape(qos).c_str(),
+                  t.rate_hz, json_escape(t.from).c_str(), json_escape(t.to).c_str(), i + 1 < topics.size() ? "," : "");
+    } else {
+      std::printf("%-22s %-32s %-36s %6g Hz  %-8s %s\n", t.key.c_str(), t.dds_name.c_str(), t.type.c_str(), t.rate_hz,
+                  t.qos_profile.c_str(), qos.c_str());
+    }
+  }
+  if (json) std::printf("]\n");
+  return 0;
+}
+
+bool take_domain(std::vector<std::string>* args, int* domain) {
+  for (std::size_t i = 0; i < args->size(); ++i) {
+    if ((*args)[i] == "--domain" && i + 1 < args->size()) {
+      *domain = std::stoi((*args)[i + 1]);
+      args->erase(args->begin() + static_cast<long>(i), args->begin() + static_cast<long>(i) + 2);
+      return true;
+    }
+  }
+  return false;
+}
+
+int cmd_run(std::vector<std::string> args) {
+  int domain = -1;
+  take_domain(&args, &domain);
+  if (args.size() != 1) return usage(stderr, kExitConfig);
+  mavstack::runtime::ProcessSpec spec;
+  try {
+    spec = mavstack::runtime::load_process_file(args[0], mavstack::runtime::builtin_registry());
+  } catch (const mavstack::config::ConfigError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return kExitConfig;
+  }
+  if (domain >= 0) spec.domain_id = domain;
+  install_signal_handlers();
+  try {
+    const auto result = mavstack::runtime::run_process(spec, g_stop);
+    for (const auto& c : result.components) {
+      if (c.health.level >= 2) std::fprintf(stderr, "%s: component '%s' failed: %s\n", spec.name.c_str(),
+                                            c.name.c_str(), c.health.message.c_str());
+    }
+    return result.exit_code;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: %s\n", spec.name.c_str(), e.what());
+    return 1;
+  }
+}
+
+int cmd_check(const std::vector<std::string>& args) {
+  if (args.empty()) return usage(stderr, kExitConfig);
+  for (const std::string& file : args) {
+    try {
+      const auto root = mavstack::config::ConfigNode::load_file(file);
+      if (root.is_map() && root.has("process")) {
+        mavstack::runtime::load_process_spec(root, mavstack::runtime::builtin_registry());
+      } else {
+        mavstack::vehicle::load_vehicle_description(root);
+      }
+      std::printf("%s: ok\n", file.c_str());
+    } catch (const mavstack::config::ConfigError& e) {
+      std::fprintf(stderr, "%s\n", e.what());
+      return kExitConfig;
+    }
+  }
+  return 0;
+}
+
+pid_t spawn(const std::vector<std::string>& argv) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    std::vector<char*> cargv;
+    for (const auto& a : argv) cargv.push_back(const_cast<char*>(a.c_str()));
+    cargv.push_back(nullptr);
+    execv("/proc/self/exe", cargv.data());
+    std::perror("execv");
+    _exit(127);
+  }
+  return pid;
+}
+
+int cmd_demo(std::vector<std::string> args) {
+  int domain = mavstack::dds::default_domain_id();
+  take_domain(&args, &domain);
+  const std::string dir = std::string(MAVSTACK_SOURCE_DIR) + "/deploy/processes/";
+  std::printf("mav demo: two processes on domain %d, one 1 kHz ImuSample stream; the monitor prints rate, losses\n"
+              "and one-hop latency (arrival - stamp) once per second.\n", domain);
+  std::fflush(stdout);
+  install_signal_handlers();
+  const std::string d = std::to_string(domain);
+  const pid_t monitor = spawn({"mav", "run", dir + "demo_monitor.yaml", "--domain", d});
+  const pid_t source = spawn({"mav", "run", dir + "demo_source.yaml", "--domain", d});
+  int failures = 0;
+  for (pid_t pid : {source, monitor}) {
+    int status = 0;
+    while (waitpid(pid, &status, 0) < 0) {
+      if (g_stop) {
+        kill(source, SIGTERM);
+        kill(monitor, SIGTERM);
+      }
+    }
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+      ++failures;
+      std::fprintf(stderr, "mav demo: %s exited with %d\n", pid == source ? "demo_source" : "demo_monitor",
+                   WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status));
+    }
+  }
+  return failures == 0 ? 0 : 1;
+}
+
+int cmd_components() {
+  for (const auto& e : mavstack::runtime::builtin_registry().entries()) {
+    std::printf("%-20s %s\n", e.type.c_str(), e.description.c_str());
+  }
+  return 0;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) return usage(stderr, kExitConfig);
+  const std::string cmd = argv[1];
+  std::vector<std::string> args(argv + 2, argv + argc);
+  try {
+    if (cmd == "topics") return cmd_topics(args);
+    if (cmd == "run") return cmd_run(args);
+    if (cmd == "check") return cmd_check(args);
+    if (cmd == "demo") return cmd_demo(args);
+    if (cmd == "components") return cmd_components();
+    if (cmd == "help" || cmd == "--help" || cmd == "-h") return usage(stdout, 0);
+  } catch (const mavstack::config::ConfigError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return kExitConfig;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mav %s: %s\n", cmd.c_str(), e.what());
+    return 1;
+  }
+  std::fprintf(stderr, "mav: unknown command '%s'\n", cmd.c_str());
+  return usage(stderr, kExitConfig);
+}
