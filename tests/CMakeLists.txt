@@ -1,1 +1,42 @@
-# Cross-component tests
+# Cross-component tests: DDS between participants and processes, config errors through the CLI, network
+# confinement in namespaces. Every DDS test has its own domain id (ctest -j2 runs them side by side).
+add_executable(dds_runtime_test dds/dds_runtime_test.cpp)
+target_link_libraries(dds_runtime_test PRIVATE mavstack::builtin mavstack::runtime mavstack::dds mavstack::config
+                                               mavstack::common GTest::gtest_main)
+gtest_discover_tests(dds_runtime_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
+
+# Config errors: `mav` names file, line, column, key path and reason, exits 2, starts nothing.
+set(bad ${CMAKE_CURRENT_SOURCE_DIR}/config/bad)
+set(expect ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh)
+set(mav $<TARGET_FILE:mav>)
+function(config_error_test name cmd file expected)
+  add_test(NAME config_error.${name} COMMAND ${expect} 2 "${bad}/${file}:${expected}" -- ${mav} ${cmd} ${bad}/${file})
+endfunction()
+config_error_test(unknown_component_type run unknown_component_type.yaml
+  "5:11: components[0].type: unknown component type 'demo_sourse' (known: demo_source, latency_monitor)")
+config_error_test(unknown_key run unknown_key.yaml
+  "3:3: process: unknown key 'duraton_s' (known: name, domain_id, participant_profile, qos_file, duration_s, status_period_s)")
+config_error_test(nan run nan_rate.yaml "7:16: components[0].config.rate_hz: expected a finite number, got .nan")
+config_error_test(wrong_type run wrong_type.yaml "3:14: process.domain_id: expected an integer, got 'seven'")
+config_error_test(missing_key run missing_name.yaml "2:3: process: missing required key 'name'")
+config_error_test(unknown_topic run unknown_topic.yaml
+  "7:14: components[0].config.topic: unknown topic 'imu_raw' (known: imu, pose, rotor_speeds, ground_truth, vehicle_state, rate_thrust_command, angular_accel_thrust, rotor_command, rotor_failures, trajectory, trajectory_request, trajectory_reply, status)")
+config_error_test(duplicate_component run duplicate_component.yaml
+  "6:11: components[1].name: component name 'a' is used twice")
+config_error_test(syntax_error run syntax_error.yaml "4:1: invalid YAML: end of sequence flow not found")
+config_error_test(negative_mass check negative_mass.yaml "2:7: mass: must be > 0")
+add_test(NAME config_error.missing_file
+  COMMAND ${expect} 2 "${bad}/no_such_file.yaml: cannot open file: No such file or directory" -- ${mav} run ${bad}/no_such_file.yaml)
+
+# Every shipped file under deploy/ loads and validates.
+file(GLOB_RECURSE deploy_yaml CONFIGURE_DEPENDS ${MAVSTACK_SOURCE_DIR}/deploy/processes/*.yaml
+     ${MAVSTACK_SOURCE_DIR}/deploy/vehicles/*.yaml)
+add_test(NAME deploy_files_validate COMMAND ${mav} check ${deploy_yaml})
+
+# The README's main job, briefly: two processes, messages flow (the monitor must see samples).
+add_test(NAME mav_demo_two_processes COMMAND ${mav} demo --domain 71)
+set_tests_properties(mav_demo_two_processes PROPERTIES TIMEOUT 90
+  PASS_REGULAR_EXPRESSION "total imu: [0-9.]+ Hz, [1-9][0-9]+ received")
+add_test(NAME mav_topics_lists_every_topic COMMAND ${mav} topics)
+set_tests_properties(mav_topics_lists_every_topic PROPERTIES
+  PASS_REGULAR_EXPRESSION "trajectory +mavstack/trajectory +mavstack::msg::Trajectory .*TRANSIENT_LOCAL")

@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# The README's two commands:
+#   scripts/setup.sh run    install what is missing, build, run the main job
+#   scripts/setup.sh test   install what is missing, build (warnings are errors), run every test
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+mode=${1:-run}
+jobs=${MAVSTACK_JOBS:-2}
+
+bash "$root/scripts/install-deps.sh"
+
+build=$root/build
+case $mode in
+  run)
+    cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMAVSTACK_WERROR=OFF
+    cmake --build "$build" -j "$jobs"
+    exec "$build/bin/mav" demo
+    ;;
+  test)
+    cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMAVSTACK_WERROR=ON
+    cmake --build "$build" -j "$jobs"
+    cd "$build"
+    ctest -j "$jobs" --output-on-failure --timeout 300
+    ;;
+  *)
+    echo "usage: $0 run|test" >&2
+    exit 2
+    ;;
+esac

@@ -1,0 +1,7 @@
+process:
+  name: p
+components:
+  - name: a
+    type: demo_source
+  - name: a
+    type: latency_monitor

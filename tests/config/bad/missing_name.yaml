@@ -1,0 +1,5 @@
+process:
+  duration_s: 1
+components:
+  - name: a
+    type: demo_source

@@ -1,0 +1,3 @@
+process:
+  name: p
+  components: [a, b

@@ -1,0 +1,5 @@
+process:
+  name: p
+components:
+  - name: a
+    type: demo_sourse

@@ -1,0 +1,6 @@
+process:
+  name: p
+  duraton_s: 3
+components:
+  - name: a
+    type: demo_source

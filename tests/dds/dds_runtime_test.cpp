@@ -1,0 +1,211 @@
+// DDS runtime behaviour inside one test process: topic table, composition, latched trajectory for a late
+// joiner, loud QoS mismatch reports. Each test uses its own domain id (tests run in parallel).
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <mutex>
+#include <set>
+#include <thread>
+
+#include "mavstack/common/log.hpp"
+#include "mavstack/config/config_node.hpp"
+#include "mavstack/dds/endpoint.hpp"
+#include "mavstack/dds/participant.hpp"
+#include "mavstack/msg/sensors.h"
+#include "mavstack/msg/status.h"
+#include "mavstack/msg/trajectory.h"
+#include "mavstack/runtime/process.hpp"
+
+namespace mavstack {
+namespace {
+constexpr double kMatchTimeoutS = 15.0;  // Fast DDS discovery sometimes takes ~3 s on these machines
+
+dds::Participant make_participant(int domain, const std::string& name) {
+  dds::ParticipantOptions o;
+  o.domain_id = domain;
+  o.name = name;
+  return dds::Participant(o);
+}
+
+template <class Predicate>
+bool wait_until(Predicate p, double timeout_s) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (std::chrono::steady_clock::now() < end) {
+    if (p()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return p();
+}
+
+// Every topic of idl/topics.yaml names a known type and a profile the XML file defines.
+TEST(TopicCatalog, EveryTopicHasKnownTypeAndProfile) {
+  const auto& topics = dds::TopicCatalog::builtin().topics();
+  ASSERT_GE(topics.size(), 13u);
+  std::set<std::string> types;
+  for (const auto& t : topics) {
+    ASSERT_NE(msg::find_type(t.type), nullptr) << t.key;
+    EXPECT_NO_THROW(dds::describe_topic_qos(t)) << t.key;
+    types.insert(t.type);
+  }
+  for (const auto& e : msg::type_table()) EXPECT_EQ(types.count(e.name), 1u) << e.name << " has no topic";
+}
+
+// The 1 kHz control topics are best effort keep-last 1 volatile with a deadline of a few periods;
+// the trajectory is reliable, transient local, keep-last 1 (the QoS contract).
+TEST(TopicCatalog, QosContractOfControlAndTrajectoryTopics) {
+  for (const char* key : {"imu", "vehicle_state", "rate_thrust_command", "angular_accel_thrust", "rotor_command"}) {
+    const dds::TopicInfo& t = dds::TopicCatalog::builtin().get(key);
+    EXPECT_EQ(t.rate_hz, 1000.0) << key;
+    EXPECT_GT(t.deadline_s(), 0.0) << key;
+    EXPECT_LE(t.deadline_s(), 0.05) << key;
+    const std::string qos = dds::describe_topic_qos(t);
+    EXPECT_NE(qos.find("BEST_EFFORT"), std::string::npos) << qos;
+    EXPECT_NE(qos.find("VOLATILE"), std::string::npos) << qos;
+    EXPECT_NE(qos.find("KEEP_LAST 1}"), std::string::npos) << qos;
+  }
+  const std::string traj = dds::describe_topic_qos(dds::TopicCatalog::builtin().get("trajectory"));
+  EXPECT_NE(traj.find("RELIABLE"), std::string::npos) << traj;
+  EXPECT_NE(traj.find("TRANSIENT_LOCAL"), std::string::npos) << traj;
+  EXPECT_NE(traj.find("KEEP_LAST 1}"), std::string::npos) << traj;
+  const std::string pose = dds::describe_topic_qos(dds::TopicCatalog::builtin().get("pose"));
+  EXPECT_NE(pose.find("BEST_EFFORT"), std::string::npos) << pose;
+  for (const char* key : {"trajectory_request", "trajectory_reply", "status"}) {
+    EXPECT_NE(dds::describe_topic_qos(dds::TopicCatalog::builtin().get(key)).find("RELIABLE"), std::string::npos);
+  }
+}
+
+// A writer of the wrong type for a topic is refused at creation, naming both types.
+TEST(Endpoints, WrongTypeForTopicIsRefused) {
+  dds::Participant p = make_participant(61, "wrong_type");
+  try {
+    dds::Writer<msg::Trajectory> w(p, "imu");
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("mavstack::msg::ImuSample"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("mavstack::msg::Trajectory"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(dds::Writer<msg::Trajectory>(p, "no_such_topic"), std::invalid_argument);
+}
+
+// A reader created after the trajectory was published still receives it (transient local, keep-last 1):
+// only the newest of two trajectories, and a volatile topic does not replay old requests.
+TEST(Endpoints, LateJoiningReaderGetsLatchedTrajectoryOnly) {
+  dds::Participant writer_side = make_participant(62, "planner");
+  dds::Writer<msg::Trajectory> writer(writer_side, "trajectory");
+  dds::Writer<msg::TrajectoryRequest> request_writer(writer_side, "trajectory_request");
+  for (unsigned long long id : {41ull, 42ull}) {
+    msg::Trajectory t;
+    t.trajectory_id(id);
+    t.degree(10);
+    t.segments().resize(2);
+    t.segments()[1].duration_s(1.5);
+    t.segments()[1].coeff_x()[3] = -0.25;
+    writer.publish(t);
+  }
+  msg::TrajectoryRequest old_request;
+  old_request.request_id(7);
+  request_writer.publish(old_request);
+
+  dds::Participant late_side = make_participant(62, "late_controller");  // joins after both were written
+  std::mutex m;
+  std::vector<msg::Trajectory> got;
+  std::atomic<int> requests{0};
+  dds::Reader<msg::Trajectory> reader(late_side, "trajectory", [&](const msg::Trajectory& t, const dds::SampleInfo&) {
+    std::lock_guard<std::mutex> lock(m);
+    got.push_back(t);
+  });
+  dds::Reader<msg::TrajectoryRequest> request_reader(
+      late_side, "trajectory_request", [&](const msg::TrajectoryRequest&, const dds::SampleInfo&) { ++requests; });
+  ASSERT_TRUE(reader.wait_for_matched(1, kMatchTimeoutS));
+  ASSERT_TRUE(request_reader.wait_for_matched(1, kMatchTimeoutS));
+  ASSERT_TRUE(wait_until([&] { std::lock_guard<std::mutex> l(m); return !got.empty(); }, kMatchTimeoutS));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // time for a wrongly replayed extra sample
+  std::lock_guard<std::mutex> lock(m);
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_EQ(got[0].trajectory_id(), 42u);
+  ASSERT_EQ(got[0].segments().size(), 2u);
+  EXPECT_EQ(got[0].segments()[1].duration_s(), 1.5);
+  EXPECT_EQ(got[0].segments()[1].coeff_x()[3], -0.25);
+  EXPECT_EQ(got[0].header().seq(), 2u);
+  EXPECT_EQ(requests.load(), 0);
+}
+
+// A reader asking for more than the writer offers does not match, and both sides' settings are reported.
+TEST(Endpoints, IncompatibleQosIsReportedWithBothSides) {
+  std::vector<std::string> errors;
+  std::mutex m;
+  log::set_sink([&](log::Level level, std::string_view, std::string_view text) {
+    std::lock_guard<std::mutex> lock(m);
+    if (level == log::Level::kError) errors.emplace_back(text);
+  });
+  dds::Participant a = make_participant(63, "offers_best_effort");
+  dds::Participant b = make_participant(63, "wants_reliable");
+  dds::Writer<msg::ImuSample> writer(a, "imu");
+  dds::EndpointOptions reliable;
+  reliable.qos_profile = "latched";  // RELIABLE + TRANSIENT_LOCAL: more than 'control' offers
+  dds::Reader<msg::ImuSample> reader(b, "imu", [](const msg::ImuSample&, const dds::SampleInfo&) {}, reliable);
+  ASSERT_TRUE(wait_until([&] { return !a.qos_problems().empty() && !b.qos_problems().empty(); }, kMatchTimeoutS));
+  log::set_sink(nullptr);
+  EXPECT_EQ(writer.matched(), 0);
+  EXPECT_EQ(reader.matched(), 0);
+  const dds::QosProblem w = a.qos_problems().front();
+  EXPECT_EQ(w.topic, "mavstack/imu");
+  EXPECT_TRUE(w.policy == "RELIABILITY" || w.policy == "DURABILITY") << w.policy;
+  EXPECT_NE(w.local.find("BEST_EFFORT"), std::string::npos) << w.text;
+  EXPECT_NE(w.remote.find("RELIABLE"), std::string::npos) << w.text;
+  const dds::QosProblem r = b.qos_problems().front();
+  EXPECT_NE(r.local.find("RELIABLE"), std::string::npos) << r.text;
+  EXPECT_NE(r.remote.find("BEST_EFFORT"), std::string::npos) << r.text;
+  std::lock_guard<std::mutex> lock(m);
+  ASSERT_FALSE(errors.empty());
+  EXPECT_NE(errors.front().find("incompatible QoS on topic 'mavstack/imu'"), std::string::npos) << errors.front();
+}
+
+// Two components composed in one process share one participant and exchange samples; an observer on
+// the same domain sees exactly one remote participant.
+TEST(Composition, TwoComponentsInOneProcessExchangeSamples) {
+  constexpr int kDomain = 64;
+  constexpr int kCount = 500;
+  const std::string yaml =
+      "process: {name: composed, domain_id: 64, status_period_s: 0.1}\n"
+      "components:\n"
+      "  - {name: src, type: demo_source, config: {rate_hz: 1000, count: 500, wait_for_readers: 1}}\n"
+      "  - {name: mon, type: latency_monitor, config: {topic: imu, expect_count: 500, finish_after_idle_s: 1.0}}\n";
+  const runtime::ProcessSpec spec =
+      runtime::load_process_spec(config::ConfigNode::load_string(yaml, "composed.yaml"), runtime::builtin_registry());
+  dds::Participant observer = make_participant(kDomain, "observer");
+  std::atomic<int> status_components_mask{0};
+  std::atomic<int> max_seen_participants{0};
+  dds::Reader<msg::ComponentStatus> status(observer, "status", [&](const msg::ComponentStatus& s, const dds::SampleInfo&) {
+    if (s.process_name() == "composed") status_components_mask |= s.component_name() == "src" ? 1 : 2;
+  });
+  std::atomic<bool> stop{false};
+  runtime::ProcessResult result;
+  std::thread host([&] { result = runtime::run_process(spec, stop); });
+  std::thread watch([&] {
+    for (int i = 0; i < 400 && !stop; ++i) {
+      max_seen_participants = std::max(max_seen_participants.load(), observer.discovered_participants());
+      std::this_thread::sleep_for(std::chrono::milliseconds(25));
+    }
+  });
+  host.join();
+  stop = true;
+  watch.join();
+  EXPECT_EQ(result.exit_code, 0);
+  ASSERT_EQ(result.components.size(), 2u);
+  const auto counter = [&](const std::string& name) {
+    for (const auto& [k, v] : result.components[1].health.counters) {
+      if (k == name) return v;
+    }
+    return std::uint64_t{0};
+  };
+  EXPECT_GE(counter("received"), static_cast<std::uint64_t>(kCount * 0.98));
+  EXPECT_EQ(counter("received") + counter("lost"), static_cast<std::uint64_t>(kCount));
+  EXPECT_GT(counter("latency_p50_ns"), 0u);
+  EXPECT_EQ(max_seen_participants.load(), 1);
+  EXPECT_TRUE(wait_until([&] { return status_components_mask.load() == 3; }, 5.0));
+}
+}  // namespace
+}  // namespace mavstack

@@ -1,0 +1,2 @@
+add_executable(foxglove_cdr_fixtures cdr_fixtures.cpp)
+target_link_libraries(foxglove_cdr_fixtures PRIVATE mavstack::idl)
