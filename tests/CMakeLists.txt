@@ -40,3 +40,10 @@ set_tests_properties(mav_demo_two_processes PROPERTIES TIMEOUT 90
 add_test(NAME mav_topics_lists_every_topic COMMAND ${mav} topics)
 set_tests_properties(mav_topics_lists_every_topic PROPERTIES
   PASS_REGULAR_EXPRESSION "trajectory +mavstack/trajectory +mavstack::msg::Trajectory .*TRANSIENT_LOCAL")
+
+# Network confinement in namespaces of its own (needs root, as CI has): nothing leaves loopback by default.
+add_test(NAME network_confinement COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/net/network_confinement.sh ${mav} 73)
+set_tests_properties(network_confinement PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
+
+# Foxglove reads our IDL and CDR (node + @foxglove/omgidl-*).
+add_subdirectory(foxglove)

@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <iostream>
 #include <string>
@@ -35,9 +36,9 @@ int usage(std::FILE* out, int code) {
   std::fprintf(out,
                "usage: mav <command> [args]\n"
                "  topics [--json]                   every topic: DDS name, type, QoS, nominal rate\n"
-               "  run PROCESS.yaml [--domain N]     host the components of a process file (composition)\n"
+               "  run PROCESS.yaml [--domain N] [--profile P]  host the components of a process file (composition)\n"
                "  check FILE.yaml...                validate process or vehicle files, exit 2 on the first error\n"
-               "  demo [--domain N]                 two processes: a 1 kHz source and a latency monitor\n"
+               "  demo [--domain N] [--profile P]   two processes: a 1 kHz source and a latency monitor\n"
                "  components                        the component types this build knows\n"
                "Environment: MAVSTACK_DOMAIN_ID, MAVSTACK_QOS_FILE, MAVSTACK_LOG_LEVEL.\n");
   return code;
@@ -73,10 +74,10 @@ int cmd_topics(const std::vector<std::string>& args) {
   return 0;
 }
 
-bool take_domain(std::vector<std::string>* args, int* domain) {
+bool take_option(std::vector<std::string>* args, const std::string& name, std::string* value) {
   for (std::size_t i = 0; i < args->size(); ++i) {
-    if ((*args)[i] == "--domain" && i + 1 < args->size()) {
-      *domain = std::stoi((*args)[i + 1]);
+    if ((*args)[i] == name && i + 1 < args->size()) {
+      *value = (*args)[i + 1];
       args->erase(args->begin() + static_cast<long>(i), args->begin() + static_cast<long>(i) + 2);
       return true;
     }
@@ -84,9 +85,21 @@ bool take_domain(std::vector<std::string>* args, int* domain) {
   return false;
 }
 
+bool take_domain(std::vector<std::string>* args, int* domain) {
+  std::string v;
+  if (!take_option(args, "--domain", &v)) return false;
+  char* end = nullptr;
+  const long id = std::strtol(v.c_str(), &end, 10);
+  if (v.empty() || *end != '\0' || id < 0 || id > 232) throw std::invalid_argument("--domain: expected 0..232, got '" + v + "'");
+  *domain = static_cast<int>(id);
+  return true;
+}
+
 int cmd_run(std::vector<std::string> args) {
   int domain = -1;
   take_domain(&args, &domain);
+  std::string profile;
+  take_option(&args, "--profile", &profile);
   if (args.size() != 1) return usage(stderr, kExitConfig);
   mavstack::runtime::ProcessSpec spec;
   try {
@@ -96,6 +109,7 @@ int cmd_run(std::vector<std::string> args) {
     return kExitConfig;
   }
   if (domain >= 0) spec.domain_id = domain;
+  if (!profile.empty()) spec.participant_profile = profile;
   install_signal_handlers();
   try {
     const auto result = mavstack::runtime::run_process(spec, g_stop);
@@ -145,14 +159,16 @@ pid_t spawn(const std::vector<std::string>& argv) {
 int cmd_demo(std::vector<std::string> args) {
   int domain = mavstack::dds::default_domain_id();
   take_domain(&args, &domain);
+  std::string profile = "mavstack_localhost";
+  take_option(&args, "--profile", &profile);
   const std::string dir = std::string(MAVSTACK_SOURCE_DIR) + "/deploy/processes/";
   std::printf("mav demo: two processes on domain %d, one 1 kHz ImuSample stream; the monitor prints rate, losses\n"
               "and one-hop latency (arrival - stamp) once per second.\n", domain);
   std::fflush(stdout);
   install_signal_handlers();
   const std::string d = std::to_string(domain);
-  const pid_t monitor = spawn({"mav", "run", dir + "demo_monitor.yaml", "--domain", d});
-  const pid_t source = spawn({"mav", "run", dir + "demo_source.yaml", "--domain", d});
+  const pid_t monitor = spawn({"mav", "run", dir + "demo_monitor.yaml", "--domain", d, "--profile", profile});
+  const pid_t source = spawn({"mav", "run", dir + "demo_source.yaml", "--domain", d, "--profile", profile});
   int failures = 0;
   for (pid_t pid : {source, monitor}) {
     int status = 0;

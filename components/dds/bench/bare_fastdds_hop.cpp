@@ -1,0 +1,148 @@
+// The reference side of hop_latency_bench: the publisher and subscriber as the Fast DDS examples write them,
+// with the same XML file, profiles, type and deadline as the runtime, so the two differ only by our layer.
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include <stdexcept>
+
+#include "hop_common.hpp"
+#include "mavstack/msg/sensorsPubSubTypes.h"
+
+namespace fdds = eprosima::fastdds::dds;
+
+namespace mavstack::bench {
+namespace {
+struct MatchWait {
+  std::mutex mutex;
+  std::condition_variable cv;
+  int matched{0};
+
+  void set(int n) {
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      matched = n;
+    }
+    cv.notify_all();
+  }
+  bool wait(int n, double timeout_s) {
+    std::unique_lock<std::mutex> lock(mutex);
+    return cv.wait_for(lock, std::chrono::duration<double>(timeout_s), [&] { return matched >= n; });
+  }
+};
+
+struct WriterListener : public fdds::DataWriterListener {
+  MatchWait match;
+  void on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus& s) override {
+    match.set(s.current_count);
+  }
+};
+
+struct ReaderListener : public fdds::DataReaderListener {
+  explicit ReaderListener(HopRecorder& r) : recorder(r) {}
+  HopRecorder& recorder;
+  MatchWait match;
+  msg::ImuSample sample;  // only the listener thread touches it
+
+  void on_data_available(fdds::DataReader* reader) override {
+    fdds::SampleInfo info;
+    while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
+      const std::uint64_t now = clock::now_ns();
+      if (info.valid_data) recorder.on_sample(now, sample.header());
+    }
+  }
+  void on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus& s) override {
+    match.set(s.current_count);
+  }
+};
+
+// Participant and topic; no participant listener: one with StatusMask::all() would swallow on_data_available.
+struct BareParticipant {
+  fdds::DomainParticipant* participant{nullptr};
+  fdds::Topic* topic{nullptr};
+
+  explicit BareParticipant(const HopConfig& c) {
+    auto* factory = fdds::DomainParticipantFactory::get_instance();
+    if (factory->load_XML_profiles_file(c.qos_file) != ReturnCode_t::RETCODE_OK) {
+      throw std::runtime_error("bare: cannot load '" + c.qos_file + "'");
+    }
+    participant = factory->create_participant_with_profile(static_cast<fdds::DomainId_t>(c.domain_id),
+                                                           c.participant_profile);
+    if (participant == nullptr) throw std::runtime_error("bare: cannot create participant '" + c.participant_profile + "'");
+    fdds::TypeSupport type(new msg::ImuSamplePubSubType());
+    if (type.register_type(participant) != ReturnCode_t::RETCODE_OK) {
+      release();
+      throw std::runtime_error("bare: cannot register ImuSample");
+    }
+    topic = participant->create_topic(c.topic_name, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+    if (topic == nullptr) {
+      release();
+      throw std::runtime_error("bare: cannot create topic '" + c.topic_name + "'");
+    }
+  }
+  ~BareParticipant() { release(); }
+  BareParticipant(const BareParticipant&) = delete;
+  BareParticipant& operator=(const BareParticipant&) = delete;
+
+  void release() {
+    if (participant == nullptr) return;
+    participant->delete_contained_entities();
+    fdds::DomainParticipantFactory::get_instance()->delete_participant(participant);
+    participant = nullptr;
+  }
+};
+}  // namespace
+
+bool run_bare_publisher(const HopConfig& c, const PeerReady& peer_ready) {
+  BareParticipant p(c);
+  fdds::Publisher* publisher = p.participant->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+  if (publisher == nullptr) throw std::runtime_error("bare: cannot create publisher");
+  fdds::DataWriterQos qos;
+  if (publisher->get_datawriter_qos_from_profile(c.qos_profile, qos) != ReturnCode_t::RETCODE_OK) {
+    throw std::runtime_error("bare: no data_writer profile '" + c.qos_profile + "'");
+  }
+  qos.deadline().period = eprosima::fastrtps::Duration_t(c.deadline_s);
+  WriterListener listener;
+  fdds::DataWriter* writer =
+      publisher->create_datawriter(p.topic, qos, &listener, fdds::StatusMask::publication_matched());
+  if (writer == nullptr) throw std::runtime_error("bare: cannot create DataWriter");
+  const bool ok = listener.match.wait(1, c.match_timeout_s) && peer_ready();
+  if (ok) publish_loop(c, [&](msg::ImuSample& s) { writer->write(&s); });
+  writer->set_listener(nullptr);
+  p.release();
+  return ok;
+}
+
+bool run_bare_subscriber(const HopConfig& c, HopRecorder& recorder, const std::function<void()>& ready) {
+  BareParticipant p(c);
+  fdds::Subscriber* subscriber = p.participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  if (subscriber == nullptr) throw std::runtime_error("bare: cannot create subscriber");
+  fdds::DataReaderQos qos;
+  if (subscriber->get_datareader_qos_from_profile(c.qos_profile, qos) != ReturnCode_t::RETCODE_OK) {
+    throw std::runtime_error("bare: no data_reader profile '" + c.qos_profile + "'");
+  }
+  qos.deadline().period = eprosima::fastrtps::Duration_t(c.deadline_s);
+  ReaderListener listener(recorder);
+  fdds::DataReader* reader = subscriber->create_datareader(
+      p.topic, qos, &listener, fdds::StatusMask::data_available() | fdds::StatusMask::subscription_matched());
+  if (reader == nullptr) throw std::runtime_error("bare: cannot create DataReader");
+  const bool ok = listener.match.wait(1, c.match_timeout_s);
+  if (ok) {
+    ready();
+    recorder.wait_done(receive_timeout_s(c), kIdleTimeoutS);
+  }
+  reader->set_listener(nullptr);
+  p.release();
+  return ok;
+}
+}  // namespace mavstack::bench
