@@ -47,3 +47,15 @@ set_tests_properties(network_confinement PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
 
 # Foxglove reads our IDL and CDR (node + @foxglove/omgidl-*).
 add_subdirectory(foxglove)
+
+# Every topic type across two processes with its QoS (echo_peer is the second process).
+add_library(mavstack_test_support support/sample_fill.cpp)
+target_include_directories(mavstack_test_support PUBLIC support)
+target_link_libraries(mavstack_test_support PUBLIC mavstack::idl)
+add_executable(echo_peer dds/echo_peer.cpp)
+target_link_libraries(echo_peer PRIVATE mavstack::dds)
+add_executable(roundtrip_test dds/roundtrip_test.cpp)
+target_link_libraries(roundtrip_test PRIVATE mavstack::dds mavstack_test_support GTest::gtest_main)
+target_compile_definitions(roundtrip_test PRIVATE MAVSTACK_ECHO_PEER="$<TARGET_FILE:echo_peer>")
+add_dependencies(roundtrip_test echo_peer)
+gtest_discover_tests(roundtrip_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 180)
