@@ -45,8 +45,6 @@ set_tests_properties(mav_topics_lists_every_topic PROPERTIES
 add_test(NAME network_confinement COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/net/network_confinement.sh ${mav} 73)
 set_tests_properties(network_confinement PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
 
-# Foxglove reads our IDL and CDR (node + @foxglove/omgidl-*).
-add_subdirectory(foxglove)
 
 # Every topic type across two processes with its QoS (echo_peer is the second process).
 add_library(mavstack_test_support support/sample_fill.cpp)
@@ -59,3 +57,6 @@ target_link_libraries(roundtrip_test PRIVATE mavstack::dds mavstack_test_support
 target_compile_definitions(roundtrip_test PRIVATE MAVSTACK_ECHO_PEER="$<TARGET_FILE:echo_peer>")
 add_dependencies(roundtrip_test echo_peer)
 gtest_discover_tests(roundtrip_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 180)
+
+# Foxglove reads our IDL and CDR (node + @foxglove/omgidl-*).
+add_subdirectory(foxglove)
