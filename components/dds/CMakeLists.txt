@@ -7,3 +7,7 @@ include(GNUInstallDirs)
 target_compile_definitions(mavstack_dds PRIVATE
   MAVSTACK_SOURCE_QOS_FILE="${MAVSTACK_SOURCE_DIR}/deploy/qos/mavstack_profiles.xml"
   MAVSTACK_INSTALLED_QOS_FILE="${CMAKE_INSTALL_FULL_DATADIR}/mavstack/qos/mavstack_profiles.xml")
+
+if(MAVSTACK_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -134,7 +134,7 @@ bool run_bare_subscriber(const HopConfig& c, HopRecorder& recorder, const std::f
   qos.deadline().period = eprosima::fastrtps::Duration_t(c.deadline_s);
   ReaderListener listener(recorder);
   fdds::DataReader* reader = subscriber->create_datareader(
-      p.topic, qos, &listener, fdds::StatusMask::data_available() | fdds::StatusMask::subscription_matched());
+      p.topic, qos, &listener, fdds::StatusMask::data_available() << fdds::StatusMask::subscription_matched());
   if (reader == nullptr) throw std::runtime_error("bare: cannot create DataReader");
   const bool ok = listener.match.wait(1, c.match_timeout_s);
   if (ok) {
