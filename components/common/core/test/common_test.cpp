@@ -61,3 +61,21 @@ TEST(Log, SinkCapturesMessages) {
 }
 }  // namespace
 }  // namespace mavstack
+
+#include "mavstack/common/eigen_arrays.hpp"
+
+namespace mavstack {
+namespace {
+// Message quaternions are [w, x, y, z]; the conversion must not mix Eigen's storage order in.
+TEST(EigenArrays, QuaternionOrderAndVectorRoundTrip) {
+  const std::array<double, 4> wxyz{0.5, -0.5, 0.5, 0.5};
+  const Eigen::Quaterniond q = to_quaternion(wxyz);
+  EXPECT_EQ(q.w(), 0.5);
+  EXPECT_EQ(q.x(), -0.5);
+  EXPECT_EQ(to_array(q), wxyz);
+  const std::array<double, 3> a{1.0, -2.0, 3.5};
+  EXPECT_EQ(to_array<3>(to_eigen(a)), a);
+  EXPECT_EQ(to_eigen(a).y(), -2.0);
+}
+}  // namespace
+}  // namespace mavstack
