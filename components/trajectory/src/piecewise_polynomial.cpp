@@ -6,17 +6,42 @@
 #include <string>
 
 namespace mavstack::trajectory {
-void evaluate_derivatives(const double* c, int count, double t, double* out, int derivatives) {
+namespace {
+// falling[d][k] = k!/(k-d)!, the factor of c[k] t^(k-d) in the d-th derivative; degrees up to 15.
+constexpr int kMaxCoefficients = 16;
+struct FallingTable {
+  double f[5][kMaxCoefficients];
+  constexpr FallingTable() : f() {
+    for (int d = 0; d < 5; ++d) {
+      for (int k = 0; k < kMaxCoefficients; ++k) {
+        double v = k >= d ? 1.0 : 0.0;
+        for (int i = 0; i < d && k >= d; ++i) v *= static_cast<double>(k - i);
+        f[d][k] = v;
+      }
+    }
+  }
+};
+constexpr FallingTable kFalling{};
+
+// Horner on each derivative; `stride` steps between coefficients (rows of a column-major matrix).
+inline void evaluate_strided(const double* c, int count, int stride, double t, double* out, int derivatives) {
   for (int d = 0; d < derivatives; ++d) {
-    // Horner on the d-th derivative: coefficient k contributes k!/(k-d)! c[k] t^(k-d).
     double acc = 0.0;
     for (int k = count - 1; k >= d; --k) {
-      double falling = 1.0;
-      for (int i = 0; i < d; ++i) falling *= static_cast<double>(k - i);
-      acc = acc * t + falling * c[k];
+      const double falling = k < kMaxCoefficients ? kFalling.f[d][k] : [&] {
+        double v = 1.0;
+        for (int i = 0; i < d; ++i) v *= static_cast<double>(k - i);
+        return v;
+      }();
+      acc = acc * t + falling * c[static_cast<std::ptrdiff_t>(k) * stride];
     }
     out[d] = acc;
   }
+}
+}  // namespace
+
+void evaluate_derivatives(const double* c, int count, double t, double* out, int derivatives) {
+  evaluate_strided(c, count, 1, t, out, derivatives);
 }
 
 PiecewisePolynomial::PiecewisePolynomial(std::vector<Segment> segments) : segments_(std::move(segments)) {
@@ -74,8 +99,8 @@ FlatState PiecewisePolynomial::sample(double t) const {
   const int count = static_cast<int>(c.cols());
   double d[5];
   for (int axis = 0; axis < 4; ++axis) {
-    Eigen::Matrix<double, 1, Eigen::Dynamic> row = c.row(axis);
-    evaluate_derivatives(row.data(), count, tau, d, 5);
+    // Column-major storage: a row's coefficients are 4 apart; no copy on the 1 kHz path.
+    evaluate_strided(c.data() + axis, count, static_cast<int>(c.outerStride()), tau, d, 5);
     if (at_rest) std::fill(d + 1, d + 5, 0.0);
     if (axis < 3) {
       s.p_W[axis] = d[0];

@@ -41,6 +41,7 @@ class PiecewisePolynomial {
   /// final position and yaw at rest: a finished trajectory holds its end point.
   FlatState sample(double t) const;
   /// Index of the segment containing t (clamped); O(1) for monotone queries, O(log M) otherwise.
+  /// Not thread-safe: it keeps a search hint, so one thread samples a given object (the core's thread).
   std::size_t locate(double t) const;
 
  private:

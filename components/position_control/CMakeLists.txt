@@ -1,0 +1,24 @@
+# Inversion-based outer loop (Sec. III-B): pure core; the DDS node comes with the lead's work.
+add_library(mavstack_position_control
+  src/inversion_controller.cpp src/inversion_controller_config.cpp src/pole_placement.cpp)
+add_library(mavstack::position_control ALIAS mavstack_position_control)
+target_include_directories(mavstack_position_control PUBLIC include)
+# The trajectory is public: update() takes a PiecewisePolynomial.
+target_link_libraries(mavstack_position_control
+  PUBLIC Eigen3::Eigen mavstack::trajectory PRIVATE mavstack::config)
+
+if(MAVSTACK_BUILD_TESTS)
+  add_executable(position_control_test
+    test/inversion_controller_test.cpp test/inversion_controller_config_test.cpp test/pole_placement_test.cpp)
+  target_link_libraries(position_control_test
+    PRIVATE mavstack::position_control mavstack::config GTest::gtest_main)
+  # Where the shipped deploy/control/*.yaml files are.
+  target_compile_definitions(position_control_test PRIVATE MAVSTACK_SOURCE_DIR="${MAVSTACK_SOURCE_DIR}")
+  gtest_discover_tests(position_control_test)
+endif()
+
+if(MAVSTACK_BUILD_BENCHMARKS)
+  add_executable(control_tick_bench bench/control_tick_bench.cpp)
+  target_link_libraries(control_tick_bench
+    PRIVATE mavstack::position_control mavstack::rate_control benchmark::benchmark)
+endif()

@@ -1,0 +1,16 @@
+# Body-rate loop (Sec. III-C): pure core + command staleness; the DDS node comes with the lead's work.
+add_library(mavstack_rate_control
+  src/rate_controller.cpp src/rate_controller_config.cpp src/command_watchdog.cpp)
+add_library(mavstack::rate_control ALIAS mavstack_rate_control)
+target_include_directories(mavstack_rate_control PUBLIC include)
+target_link_libraries(mavstack_rate_control PUBLIC Eigen3::Eigen PRIVATE mavstack::config)
+
+if(MAVSTACK_BUILD_TESTS)
+  add_executable(rate_control_test
+    test/rate_controller_test.cpp test/rate_controller_config_test.cpp test/command_watchdog_test.cpp)
+  # The config test builds ConfigNodes itself and catches ConfigError, so it links config directly.
+  target_link_libraries(rate_control_test PRIVATE mavstack::rate_control mavstack::config GTest::gtest_main)
+  # Where the shipped deploy/control/*.yaml files are.
+  target_compile_definitions(rate_control_test PRIVATE MAVSTACK_SOURCE_DIR="${MAVSTACK_SOURCE_DIR}")
+  gtest_discover_tests(rate_control_test)
+endif()
