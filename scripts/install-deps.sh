@@ -10,6 +10,7 @@ packages=(
   libeigen3-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   iproute2                                         # ip netns for the network tests
+  python3                                          # checkers of some CLI tests
 )
 command -v node >/dev/null 2>&1 && command -v npm >/dev/null 2>&1 || packages+=(nodejs npm)
 

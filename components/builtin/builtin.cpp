@@ -1,6 +1,10 @@
 // Every component type built into mavstack, registered explicitly: greppable, and nothing can be
 // dropped by the linker as self-registering static objects can be.
 #include "demo_nodes.hpp"
+#include "mavstack/position_control/inversion_controller_config.hpp"
+#include "mavstack/rate_control/rate_controller_config.hpp"
+#include "position_control_node.hpp"
+#include "rate_control_node.hpp"
 #include "mavstack/runtime/component.hpp"
 
 namespace mavstack::runtime {
@@ -9,6 +13,10 @@ void register_builtin_components(ComponentRegistry& registry) {
                &demo::load_demo_source_config, &demo::make_demo_source);
   registry.add("latency_monitor", "rate, losses and latency of any stamped topic",
                &demo::load_latency_monitor_config, &demo::make_latency_monitor);
+  registry.add("position_controller", "inversion-based outer loop, Eqs. 8-14 (vehicle_state -> rate_thrust_command)",
+               &position_control::load_inversion_controller_config, &position_control::make_position_control_node);
+  registry.add("rate_controller", "proportional body-rate loop (imu -> angular_accel_thrust)",
+               &rate_control::load_rate_controller_config, &rate_control::make_rate_control_node);
 }
 }  // namespace mavstack::runtime
 

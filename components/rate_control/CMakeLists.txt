@@ -1,4 +1,4 @@
-# Body-rate loop (Sec. III-C): pure core + command staleness; the DDS node comes with the lead's work.
+# Body-rate loop (Sec. III-C): pure core + command staleness, DDS node, tests.
 add_library(mavstack_rate_control
   src/rate_controller.cpp src/rate_controller_config.cpp src/command_watchdog.cpp)
 add_library(mavstack::rate_control ALIAS mavstack_rate_control)
@@ -13,4 +13,19 @@ if(MAVSTACK_BUILD_TESTS)
   # Where the shipped deploy/control/*.yaml files are.
   target_compile_definitions(rate_control_test PRIVATE MAVSTACK_SOURCE_DIR="${MAVSTACK_SOURCE_DIR}")
   gtest_discover_tests(rate_control_test)
+endif()
+
+# DDS node (component "rate_controller") and its DDS-free conversions.
+add_library(mavstack_rate_control_conversions node/rate_control_conversions.cpp)
+target_include_directories(mavstack_rate_control_conversions PUBLIC node)
+target_link_libraries(mavstack_rate_control_conversions
+  PUBLIC mavstack::rate_control mavstack::idl PRIVATE mavstack::common)
+add_library(mavstack_rate_control_node node/rate_control_node.cpp)
+add_library(mavstack::rate_control_node ALIAS mavstack_rate_control_node)
+target_link_libraries(mavstack_rate_control_node
+  PUBLIC mavstack::runtime PRIVATE mavstack_rate_control_conversions mavstack::dds)
+if(MAVSTACK_BUILD_TESTS)
+  add_executable(rate_control_conversions_test test/rate_control_conversions_test.cpp)
+  target_link_libraries(rate_control_conversions_test PRIVATE mavstack_rate_control_conversions GTest::gtest_main)
+  gtest_discover_tests(rate_control_conversions_test)
 endif()

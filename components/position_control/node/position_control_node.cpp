@@ -1,0 +1,81 @@
+#include "position_control_node.hpp"
+
+#include <atomic>
+#include <mutex>
+
+#include "mavstack/common/log.hpp"
+#include "mavstack/dds/endpoint.hpp"
+#include "mavstack/position_control/inversion_controller.hpp"
+#include "position_control_conversions.hpp"
+#include "trajectory_conversions.hpp"
+
+namespace mavstack::position_control {
+namespace {
+class PositionControlNode : public runtime::Component {
+ public:
+  PositionControlNode(const runtime::ComponentContext& ctx, const InversionControllerConfig& config)
+      : name_(ctx.instance_name),
+        core_(config),
+        command_writer_(ctx.participant, "rate_thrust_command"),
+        trajectory_reader_(ctx.participant, "trajectory",
+                           [this](const msg::Trajectory& t, const dds::SampleInfo&) { on_trajectory(t); }),
+        state_reader_(ctx.participant, "vehicle_state",
+                      [this](const msg::VehicleState& s, const dds::SampleInfo&) { on_state(s); }) {}
+
+  runtime::ComponentHealth health() const override {
+    runtime::ComponentHealth h;
+    h.counters = {{"updates", updates_.load()},
+                  {"fallbacks", fallbacks_.load()},
+                  {"trajectories", trajectories_.load()},
+                  {"rejected_trajectories", rejected_.load()}};
+    if (fallbacks_.load() > 0) {
+      h.level = 1;
+      h.message = "fallback commands issued";
+    }
+    return h;
+  }
+
+ private:
+  void on_trajectory(const msg::Trajectory& message) {
+    try {
+      auto t = std::make_shared<const trajectory::StampedTrajectory>(trajectory::to_core(message));
+      std::lock_guard<std::mutex> lock(slot_mutex_);
+      pending_ = std::move(t);
+      ++trajectories_;
+    } catch (const std::invalid_argument& e) {
+      ++rejected_;
+      log::error(name_, "trajectory " + std::to_string(message.trajectory_id()) + " ignored: " + e.what());
+    }
+  }
+
+  void on_state(const msg::VehicleState& state) {
+    {
+      std::lock_guard<std::mutex> lock(slot_mutex_);
+      if (pending_) active_ = std::move(pending_);
+    }
+    ActiveTrajectory reference;
+    if (active_) reference = ActiveTrajectory{&active_->polynomial, active_->start_time_ns};
+    const PositionCommand command = core_.update(to_core(state), reference);
+    if (command.has(kFallback)) ++fallbacks_;
+    msg::RateThrustCommand out = to_msg(command, state.header());
+    command_writer_.publish(out);
+    ++updates_;
+  }
+
+  std::string name_;
+  InversionController core_;
+  std::shared_ptr<const trajectory::StampedTrajectory> active_;   // core thread only
+  std::mutex slot_mutex_;
+  std::shared_ptr<const trajectory::StampedTrajectory> pending_;  // guarded by slot_mutex_
+  std::atomic<std::uint64_t> updates_{0}, fallbacks_{0}, trajectories_{0}, rejected_{0};
+  dds::Writer<msg::RateThrustCommand> command_writer_;
+  dds::Reader<msg::Trajectory> trajectory_reader_;  // readers last: destroyed first
+  dds::Reader<msg::VehicleState> state_reader_;
+};
+}  // namespace
+
+std::unique_ptr<runtime::Component> make_position_control_node(const runtime::ComponentContext& context,
+                                                               const InversionControllerConfig& config) {
+  return std::make_unique<PositionControlNode>(context, config);
+}
+}  // namespace mavstack::position_control
