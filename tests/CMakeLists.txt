@@ -13,7 +13,7 @@ function(config_error_test name cmd file expected)
   add_test(NAME config_error.${name} COMMAND ${expect} 2 "${bad}/${file}:${expected}" -- ${mav} ${cmd} ${bad}/${file})
 endfunction()
 config_error_test(unknown_component_type run unknown_component_type.yaml
-  "5:11: components[0].type: unknown component type 'demo_sourse' (known: demo_source, latency_monitor)")
+  "5:11: components[0].type: unknown component type 'demo_sourse' (known: demo_source, latency_monitor, ...")
 config_error_test(unknown_key run unknown_key.yaml
   "3:3: process: unknown key 'duraton_s' (known: name, domain_id, participant_profile, qos_file, duration_s, status_period_s)")
 config_error_test(nan run nan_rate.yaml "7:16: components[0].config.rate_hz: expected a finite number, got .nan")
@@ -60,3 +60,10 @@ gtest_discover_tests(roundtrip_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 180)
 
 # Foxglove reads our IDL and CDR (node + @foxglove/omgidl-*).
 add_subdirectory(foxglove)
+add_subdirectory(plugins)
+
+# Control nodes over DDS answer exactly what their cores compute.
+add_executable(control_nodes_test control/control_nodes_test.cpp)
+target_link_libraries(control_nodes_test PRIVATE mavstack::builtin mavstack::runtime mavstack::dds mavstack::config
+  mavstack::position_control mavstack::rate_control mavstack::trajectory_msg GTest::gtest_main)
+gtest_discover_tests(control_nodes_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)

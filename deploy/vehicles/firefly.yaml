@@ -14,3 +14,4 @@ rotor:
   speed_unit_rpm: 50.75          # c_rpm of Eq. 19: one motor-command unit in rpm (optional, default 50.75)
 allocation:
   geometry: hexa_x               # rotor layout plugin; hexa_x puts rotor i at 30 + (i-1)*60 deg
+  failed_rotors: []              # rotors known to be lost, numbered from 1 (optional, default none)

@@ -11,12 +11,16 @@
 #include <string>
 #include <vector>
 
+#include "mavstack/allocation/allocation_setup.hpp"
+#include "mavstack/allocation/geometry_registry.hpp"
 #include "mavstack/common/log.hpp"
 #include "mavstack/config/config_node.hpp"
 #include "mavstack/dds/participant.hpp"
 #include "mavstack/dds/topic_catalog.hpp"
 #include "mavstack/runtime/process.hpp"
 #include "mavstack/vehicle/vehicle_description.hpp"
+#include "alloc_command.hpp"
+#include "traj_command.hpp"
 
 namespace {
 constexpr int kExitConfig = 2;
@@ -40,6 +44,8 @@ int usage(std::FILE* out, int code) {
                "  check FILE.yaml...                validate process or vehicle files, exit 2 on the first error\n"
                "  demo [--domain N] [--profile P]   two processes: a 1 kHz source and a latency monitor\n"
                "  components                        the component types this build knows\n"
+               "  alloc VEHICLE.yaml --accel WX WY WZ --thrust T [--failed i,j] [--json]  rotor speeds for one u_i (Eq. 17)\n"
+               "  traj plan REQUEST.yaml [--json]   plan a trajectory request (Sec. IV): summary or exact JSON\n"
                "Environment: MAVSTACK_DOMAIN_ID, MAVSTACK_QOS_FILE, MAVSTACK_LOG_LEVEL.\n");
   return code;
 }
@@ -132,7 +138,11 @@ int cmd_check(const std::vector<std::string>& args) {
       if (root.is_map() && root.has("process")) {
         mavstack::runtime::load_process_spec(root, mavstack::runtime::builtin_registry());
       } else {
-        mavstack::vehicle::load_vehicle_description(root);
+        // The vehicle with its geometry (plugin loaded, failed rotors checked), as the allocator and
+        // the simulator will take it.
+        mavstack::allocation::GeometryRegistry registry;
+        mavstack::allocation::register_builtin_geometries(registry);
+        mavstack::allocation::load_allocation_setup(root, &registry);
       }
       std::printf("%s: ok\n", file.c_str());
     } catch (const mavstack::config::ConfigError& e) {
@@ -205,6 +215,8 @@ int main(int argc, char** argv) {
     if (cmd == "check") return cmd_check(args);
     if (cmd == "demo") return cmd_demo(args);
     if (cmd == "components") return cmd_components();
+    if (cmd == "alloc") return mavstack::tools::run_alloc(args);
+    if (cmd == "traj") return mavstack::tools::run_traj(args);
     if (cmd == "help" || cmd == "--help" || cmd == "-h") return usage(stdout, 0);
   } catch (const mavstack::config::ConfigError& e) {
     std::fprintf(stderr, "%s\n", e.what());

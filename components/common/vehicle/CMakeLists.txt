@@ -1,7 +1,8 @@
 # components/common/vehicle/CMakeLists.txt
 add_library(mavstack_vehicle src/vehicle_description.cpp)
 add_library(mavstack::vehicle ALIAS mavstack_vehicle)
-target_include_directories(mavstack_vehicle PUBLIC include)
+target_include_directories(mavstack_vehicle
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(mavstack_vehicle PUBLIC Eigen3::Eigen PRIVATE mavstack::config)
 
 if(MAVSTACK_BUILD_TESTS)

@@ -209,14 +209,15 @@ TEST(VehicleDescriptionValidation, RejectsNanAnywhere) {
 TEST(VehicleDescriptionValidation, RejectsUnknownKeys) {
   EXPECT_EQ(error_of(std::string(kHexa) + "masss: 1.5\n"),
             "v.yaml:14:1: unknown key 'masss' (known: name, mass, inertia, arm_length, gravity, "
-            "rotor, allocation)");
+            "rotor, allocation, lumped)");
   EXPECT_EQ(error_of(with_line(kHexa, 11, "  time_constant_dwn: 0.025")),
             "v.yaml:11:3: rotor: unknown key 'time_constant_dwn' (known: force_constant, "
             "moment_constant, speed_min, speed_max, time_constant_up, time_constant_down, "
             "speed_unit_rpm)");
   EXPECT_EQ(
       error_of(with_line(kGeneric, 16, "    - {position: [-0.12, 0.12, 0.0], spin: 1, x: 0}")),
-      "v.yaml:16:47: allocation.rotors[1]: unknown key 'x' (known: position, spin)");
+      "v.yaml:16:47: allocation.rotors[1]: unknown key 'x' (known: position, spin, "
+      "moment_constant)");
 }
 
 // Vehicle facts have no defaults.
@@ -292,7 +293,7 @@ TEST(ShippedVehicles, EveryFileLoads) {
       ++count;
     }
   }
-  EXPECT_GE(count, 2);
+  EXPECT_GE(count, 5);
 }
 
 // A missing file is named in the error.
@@ -303,6 +304,98 @@ TEST(ShippedVehicles, MissingFileNamesTheFile) {
   } catch (const ConfigError& e) {
     EXPECT_EQ(e.file(), kVehiclesDir + "/no_such_vehicle.yaml");
   }
+}
+
+// The lumped form of Eq. 18: k, rotor limits and geometry; no mass, inertia or rotor constants.
+// Line numbers below refer to this document.
+constexpr const char* kLumped = R"(name: test_lumped
+arm_length: 0.215
+lumped:
+  k_wx: 5.5e-05
+  k_wy: 4.5e-05
+  k_wz: 2.5e-06
+  k_T: 6.7e-06
+rotor:
+  speed_min: 100
+  speed_max: 838
+  time_constant_up: 0.0125
+  time_constant_down: 0.025
+allocation:
+  geometry: hexa_x
+)";
+
+// A lumped vehicle keeps k as written and leaves the physical fields NaN.
+TEST(VehicleDescriptionLumped, LoadsKAndLeavesPhysicalFieldsNan) {
+  const VehicleDescription d = load(kLumped);
+  ASSERT_TRUE(d.lumped_k.has_value());
+  EXPECT_EQ(*d.lumped_k, Eigen::Vector4d(5.5e-5, 4.5e-5, 2.5e-6, 6.7e-6));
+  EXPECT_EQ(lumped_parameters(d), *d.lumped_k);
+  EXPECT_TRUE(std::isnan(d.mass_kg));
+  EXPECT_TRUE(std::isnan(d.rotor_force_constant));
+  EXPECT_TRUE(d.inertia_kgm2.array().isNaN().all());
+  EXPECT_EQ(d.rotor_speed_max_rad_s, 838.0);
+}
+
+// Physical form: k of Eq. 18 from Eqs. 16-17, computed here from the RotorS FireFly values.
+TEST(VehicleDescriptionLumped, PhysicalFormGivesEq18K) {
+  const VehicleDescription d = load(kHexa);
+  EXPECT_FALSE(d.lumped_k.has_value());
+  const double l = 0.215, k_n = 8.54858e-06, k_m = 0.016;
+  const Eigen::Vector4d expected(l * k_n / 0.0347563, l * k_n / 0.0458929, k_n * k_m / 0.0977, k_n / 1.5);
+  EXPECT_LT((lumped_parameters(d) - expected).cwiseQuotient(expected).cwiseAbs().maxCoeff(), 1e-15);
+  // Off-diagonal inertia is left out of k (documented): only the diagonal counts.
+  const VehicleDescription full =
+      load(with_line(kHexa, 3, "inertia: [[0.0347563, 0.001, 0], [0.001, 0.0458929, 0], [0, 0, 0.0977]]"));
+  EXPECT_LT((lumped_parameters(full) - expected).cwiseQuotient(expected).cwiseAbs().maxCoeff(), 1e-15);
+}
+
+// Mixing the forms is an error at the physical key; k must be complete and positive.
+TEST(VehicleDescriptionLumped, RejectsMixedFormsAndBadK) {
+  const std::string replaces =
+      ": not used with 'lumped' (k of Eq. 18 replaces mass, inertia, force_constant and "
+      "moment_constant)";
+  EXPECT_EQ(error_of(with_line(kLumped, 2, "arm_length: 0.215\nmass: 1.5")), "v.yaml:3:7: mass" + replaces);
+  EXPECT_EQ(error_of(with_line(kLumped, 2, "arm_length: 0.215\ninertia: [1, 1, 1]")),
+            "v.yaml:3:10: inertia" + replaces);
+  EXPECT_EQ(error_of(with_line(kLumped, 9, "  speed_min: 100\n  force_constant: 8e-6")),
+            "v.yaml:10:19: rotor.force_constant" + replaces);
+  EXPECT_EQ(error_of(with_line(kLumped, 6, "  k_wz: -2.5e-06")), "v.yaml:6:9: lumped.k_wz: must be > 0");
+  EXPECT_EQ(error_of(with_line(kLumped, 7, "  # k_T left out")),
+            "v.yaml:4:3: lumped: missing required key 'k_T'");
+  EXPECT_EQ(error_of(with_line(kLumped, 7, "  k_T: 6.7e-06\n  k_z: 1")),
+            "v.yaml:8:3: lumped: unknown key 'k_z' (known: k_wx, k_wy, k_wz, k_T)");
+  // The physical form still needs its facts.
+  EXPECT_EQ(error_of(with_line(kHexa, 2, "# mass left out")), "v.yaml:1:1: missing required key 'mass'");
+}
+
+// Per-rotor moment constants scale the yaw row of a generic layout; positive, physical form only.
+TEST(VehicleDescriptionLumped, PerRotorMomentConstant) {
+  const VehicleDescription d =
+      load(with_line(kGeneric, 15, "    - {position: [0.12, -0.12, 0.0], spin: 1, moment_constant: 0.02}"));
+  ASSERT_TRUE(d.rotors[0].moment_constant.has_value());
+  EXPECT_EQ(*d.rotors[0].moment_constant, 0.02);
+  EXPECT_FALSE(d.rotors[1].moment_constant.has_value());
+  EXPECT_EQ(error_of(with_line(kGeneric, 15, "    - {position: [0.12, -0.12, 0.0], spin: 1, moment_constant: 0}")),
+            "v.yaml:15:64: allocation.rotors[0].moment_constant: must be > 0");
+}
+
+// failed_rotors: numbers from 1, each once.
+TEST(VehicleDescriptionValidation, FailedRotors) {
+  EXPECT_EQ(load(std::string(kHexa) + "  failed_rotors: [1, 4]\n").failed_rotors, (std::vector<int>{1, 4}));
+  EXPECT_EQ(error_of(std::string(kHexa) + "  failed_rotors: [0]\n"),
+            "v.yaml:14:18: allocation.failed_rotors: rotor numbers run from 1 to 8");
+  EXPECT_EQ(error_of(std::string(kHexa) + "  failed_rotors: [2, 2]\n"),
+            "v.yaml:14:18: allocation.failed_rotors: lists a rotor twice");
+}
+
+// The shipped lumped FireFly holds the paper's identified k (Sec. III-D).
+TEST(ShippedVehicles, FireFlyLumpedHasThePapersK) {
+  const VehicleDescription d = load_vehicle_file(kVehiclesDir + "/firefly_lumped.yaml");
+  ASSERT_TRUE(d.lumped_k.has_value());
+  EXPECT_EQ(*d.lumped_k, Eigen::Vector4d(5.5e-5, 4.5e-5, 2.5e-6, 6.7e-6));
+  EXPECT_EQ(d.geometry, "hexa_x");
+  EXPECT_EQ(load_vehicle_file(kVehiclesDir + "/quad_x.yaml").geometry, "quad_x");
+  EXPECT_EQ(load_vehicle_file(kVehiclesDir + "/octo_x.yaml").geometry, "octo_x");
 }
 
 }  // namespace

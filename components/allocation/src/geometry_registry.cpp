@@ -1,0 +1,133 @@
+#include "mavstack/allocation/geometry_registry.hpp"
+
+#include <dlfcn.h>
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <stdexcept>
+
+#include "geometries/generic.hpp"
+#include "geometries/hexa_plus.hpp"
+#include "geometries/hexa_x.hpp"
+#include "geometries/octo_x.hpp"
+#include "geometries/quad_plus.hpp"
+#include "geometries/quad_x.hpp"
+#include "mavstack/config/config_node.hpp"
+#include "mavstack/vehicle/vehicle_description.hpp"
+
+namespace mavstack::allocation {
+namespace {
+
+bool is_identifier(const std::string& text) {
+  if (text.empty() || std::isdigit(static_cast<unsigned char>(text[0])) != 0) {
+    return false;
+  }
+  return std::all_of(text.begin(), text.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_';
+  });
+}
+
+std::string dl_error() {
+  const char* text = dlerror();
+  return text != nullptr ? text : "unknown dlerror";
+}
+
+}  // namespace
+
+void GeometryRegistry::add(std::string name, GeometryFactory factory) {
+  if (!is_identifier(name)) {
+    throw std::invalid_argument("geometry name must be an identifier, got '" + name + "'");
+  }
+  if (contains(name)) {
+    throw std::invalid_argument("geometry '" + name + "' is registered twice");
+  }
+  if (factory == nullptr) {
+    throw std::invalid_argument("geometry '" + name + "' has no factory");
+  }
+  factories_.emplace_back(std::move(name), factory);
+}
+
+bool GeometryRegistry::contains(std::string_view name) const {
+  return std::any_of(factories_.begin(), factories_.end(),
+                     [&](const auto& entry) { return entry.first == name; });
+}
+
+std::vector<std::string> GeometryRegistry::names() const {
+  std::vector<std::string> names;
+  for (const auto& entry : factories_) {
+    names.push_back(entry.first);
+  }
+  return names;
+}
+
+std::unique_ptr<Geometry> GeometryRegistry::create(const GeometryParams& params) const {
+  const std::string& name = params.vehicle.geometry;
+  for (const auto& [known, factory] : factories_) {
+    if (known == name) {
+      std::unique_ptr<Geometry> geometry = factory(params);
+      const int count = geometry ? geometry->rotor_count() : 0;
+      params.allocation.check(count >= 1 && count <= kMaxRotors, "geometry",
+                              "geometry '" + name + "' has " + std::to_string(count) +
+                                  " rotors; 1 to " + std::to_string(kMaxRotors) + " are supported");
+      return geometry;
+    }
+  }
+  std::string known_list;
+  for (const auto& entry : factories_) {
+    known_list += (known_list.empty() ? "" : ", ") + entry.first;
+  }
+  params.allocation.check(false, "geometry",
+                          "unknown geometry '" + name + "' (known: " + known_list + ")");
+  return nullptr;  // not reached: check(false, ...) throws
+}
+
+void GeometryRegistry::load_library(const std::string& path) {
+  std::error_code error;
+  const std::string canonical = std::filesystem::weakly_canonical(path, error).string();
+  const std::string key = error ? path : canonical;
+  if (std::find(libraries_.begin(), libraries_.end(), key) != libraries_.end()) {
+    return;
+  }
+  // RTLD_LOCAL: two plugins may carry their own copies of mavstack's static libraries.
+  void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (handle == nullptr) {
+    throw std::runtime_error("cannot load geometry library '" + path + "': " + dl_error());
+  }
+  dlerror();
+  void* symbol = dlsym(handle, kRegisterGeometriesSymbol);
+  if (symbol == nullptr) {
+    const std::string reason = dl_error();
+    dlclose(handle);  // nothing of it is in use yet
+    throw std::runtime_error("geometry library '" + path + "' does not export " +
+                             kRegisterGeometriesSymbol + ": " + reason);
+  }
+  const auto register_geometries = reinterpret_cast<RegisterGeometriesFunction>(symbol);
+  // A mismatching plugin registers nothing (see MAVSTACK_GEOMETRY_PLUGIN), so it can be closed.
+  GeometryRegistry staged = *this;
+  int plugin_abi = 0;
+  try {
+    plugin_abi = register_geometries(&staged, kGeometryAbiVersion);
+  } catch (const std::exception& e) {
+    throw std::runtime_error("geometry library '" + path + "': " + e.what());
+  }
+  if (plugin_abi != kGeometryAbiVersion) {
+    dlclose(handle);
+    throw std::runtime_error("geometry library '" + path + "' was built for geometry ABI version " +
+                             std::to_string(plugin_abi) + ", this program has version " +
+                             std::to_string(kGeometryAbiVersion));
+  }
+  staged.libraries_.push_back(key);
+  *this = std::move(staged);  // all or nothing: a throwing plugin leaves the registry unchanged
+}
+
+void register_builtin_geometries(GeometryRegistry& registry) {
+  registry.add("hexa_x", &make_hexa_x);        // Sec. III-C, rotor i at 30 + (i-1)*60 deg
+  registry.add("hexa_plus", &make_hexa_plus);  // rotor i at (i-1)*60 deg
+  registry.add("quad_x", &make_quad_x);        // rotor i at 45 + (i-1)*90 deg
+  registry.add("quad_plus", &make_quad_plus);  // rotor i at (i-1)*90 deg
+  registry.add("octo_x", &make_octo_x);        // rotor i at 22.5 + (i-1)*45 deg
+  registry.add("generic", &make_generic);      // rotors listed in allocation.rotors
+}
+
+}  // namespace mavstack::allocation

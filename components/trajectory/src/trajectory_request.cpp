@@ -1,0 +1,160 @@
+#include "mavstack/trajectory/trajectory_request.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace mavstack::trajectory {
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+constexpr const char* kDerivativeKeys[4] = {"velocity", "acceleration", "jerk", "snap"};
+
+std::string waypoint_key(std::size_t k, const char* field) {
+  return "waypoints[" + std::to_string(k) + "]." + field;
+}
+
+std::string format(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+std::string vec(const Eigen::Vector3d& v) { return "[" + format(v.x()) + ", " + format(v.y()) + ", " + format(v.z()) + "]"; }
+}  // namespace
+
+std::optional<Rejection> validate_request(const TrajectoryRequest& request, const TrajectoryServiceConfig& config) {
+  const auto& wps = request.waypoints;
+  if (wps.size() < 2) return Rejection{"waypoints", "need at least 2 waypoints, got " + std::to_string(wps.size())};
+  const std::size_t segments = wps.size() - 1;
+  if (segments > config.max_segments) {
+    return Rejection{"waypoints", std::to_string(segments) + " segments exceed the maximum of " +
+                                      std::to_string(config.max_segments)};
+  }
+  for (std::size_t k = 0; k < wps.size(); ++k) {
+    if (!wps[k].position_W.allFinite()) return Rejection{waypoint_key(k, "position"), "must be finite"};
+    if (wps[k].yaw && !std::isfinite(*wps[k].yaw)) return Rejection{waypoint_key(k, "yaw"), "must be finite"};
+    for (int n = 0; n < 4; ++n) {
+      const auto& d = wps[k].derivatives_W[static_cast<std::size_t>(n)];
+      if (d && !d->allFinite()) return Rejection{waypoint_key(k, kDerivativeKeys[n]), "must be finite"};
+    }
+  }
+  for (int n = 0; n < 4; ++n) {
+    const double l = request.limits.max[static_cast<std::size_t>(n)];
+    if (std::isnan(l) || !(l > 0.0)) return Rejection{std::string("limits.") + kDerivativeKeys[n], "must be > 0"};
+  }
+  for (std::size_t m = 0; m < request.segment_times_s.size(); ++m) {
+    const double t = request.segment_times_s[m];
+    if (!(std::isfinite(t) && t > 0.0)) {
+      return Rejection{"segment_times[" + std::to_string(m) + "]", "must be finite and > 0, got " + format(t)};
+    }
+  }
+  for (std::size_t k = 0; k < wps.size(); ++k) {
+    const Eigen::Vector3d& p = wps[k].position_W;
+    if ((p.array() < config.geofence_min_W.array()).any() || (p.array() > config.geofence_max_W.array()).any()) {
+      return Rejection{waypoint_key(k, "position"), vec(p) + " is outside the geofence " + vec(config.geofence_min_W) +
+                                                        " .. " + vec(config.geofence_max_W)};
+    }
+    if (k > 0 && p == wps[k - 1].position_W) {
+      return Rejection{waypoint_key(k, "position"), "repeats the previous waypoint " + vec(p)};
+    }
+  }
+  const int min_degree = minimum_degree(wps.size());
+  if (request.degree < min_degree) {
+    return Rejection{"degree", std::to_string(request.degree) + " is below the minimum " + std::to_string(min_degree) +
+                                   " for " + std::to_string(wps.size()) +
+                                   " waypoints (rest at both ends and continuity up to snap need D >= 9 with 2 "
+                                   "waypoints, 7 with 3 or 4, 6 with 5 or more)"};
+  }
+  if (request.degree > kMaxDegree) {
+    return Rejection{"degree", std::to_string(request.degree) + " is above the maximum " + std::to_string(kMaxDegree)};
+  }
+  const int o = static_cast<int>(request.optimize);
+  if (o < 1 || o > 4) return Rejection{"optimize", "unknown objective"};
+  if (!request.segment_times_s.empty()) {
+    if (request.segment_times_s.size() != segments) {
+      return Rejection{"segment_times", "expected " + std::to_string(segments) + " durations (one per segment), got " +
+                                            std::to_string(request.segment_times_s.size())};
+    }
+  } else {
+    if (!request.limits.any()) return Rejection{"", "give segment_times or at least one limit (velocity, acceleration, jerk, snap)"};
+    for (std::size_t k = 0; k < wps.size(); ++k) {
+      for (int n = 0; n < 4; ++n) {
+        const auto& d = wps[k].derivatives_W[static_cast<std::size_t>(n)];
+        const double l = request.limits.max[static_cast<std::size_t>(n)];
+        if (d && d->cwiseAbs().maxCoeff() > l) {
+          return Rejection{waypoint_key(k, kDerivativeKeys[n]), vec(*d) + " exceeds the limit " + format(l)};
+        }
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+std::vector<double> unwrapped_yaw(const std::vector<WaypointRequest>& waypoints) {
+  std::vector<double> out(waypoints.size(), 0.0);
+  double previous = 0.0;
+  for (std::size_t k = 0; k < waypoints.size(); ++k) {
+    if (waypoints[k].yaw) {
+      if (k == 0) {
+        previous = *waypoints[k].yaw;
+      } else {
+        // Change wrapped to [-pi, pi): the short way round.
+        const double delta = *waypoints[k].yaw - previous;
+        previous += delta - 2.0 * kPi * std::floor((delta + kPi) / (2.0 * kPi));
+      }
+    }
+    out[k] = previous;
+  }
+  return out;
+}
+
+PlanProblem to_problem(const TrajectoryRequest& request) {
+  const auto& wps = request.waypoints;
+  const std::vector<double> yaw = unwrapped_yaw(wps);
+  PlanProblem p;
+  p.durations_s = request.segment_times_s;
+  p.waypoints.resize(wps.size());
+  for (std::size_t k = 0; k < wps.size(); ++k) {
+    const bool end = k == 0 || k + 1 == wps.size();
+    for (int axis = 0; axis < kAxes; ++axis) {
+      JointConstraint& c = p.waypoints[k][static_cast<std::size_t>(axis)];
+      c.value[0] = axis < 3 ? wps[k].position_W(axis) : yaw[k];
+      for (int n = 1; n < kJointValues; ++n) {
+        const auto& d = wps[k].derivatives_W[static_cast<std::size_t>(n - 1)];
+        const bool given = axis < 3 && d.has_value();
+        c.fixed[static_cast<std::size_t>(n)] = end || given;  // Eq. (24): rest at the ends unless given
+        c.value[static_cast<std::size_t>(n)] = given ? (*d)(axis) : 0.0;
+      }
+    }
+  }
+  return p;
+}
+
+PlanOutcome plan_trajectory(const TrajectoryRequest& request, const TrajectoryServiceConfig& config) {
+  PlanOutcome out;
+  if (auto rejection = validate_request(request, config)) {
+    out.rejection = std::move(rejection);
+    return out;
+  }
+  try {
+    const PolynomialPlanner planner(request.degree, request.optimize);
+    PlannedTrajectory planned;
+    planned.optimize = request.optimize;
+    planned.degree = request.degree;
+    PlanResult result;
+    if (request.segment_times_s.empty()) {
+      TimeAllocationOptions options;
+      options.max_iterations = config.max_allocation_iterations;
+      result = allocate_times(planner, to_problem(request), request.limits, options, &planned.allocation);
+    } else {
+      result = planner.plan(to_problem(request));
+    }
+    planned.trajectory = std::move(result.trajectory);
+    planned.cost = result.cost;
+    out.plan = std::move(planned);
+  } catch (const std::exception& e) {
+    out.rejection = Rejection{"", e.what()};
+  }
+  return out;
+}
+}  // namespace mavstack::trajectory

@@ -1,0 +1,204 @@
+// The control nodes are thin: over DDS, each answers its input with exactly what its core computes for
+// the same input (the cores' math is tested beside them). One node per process spec, own domain each.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <mutex>
+#include <thread>
+
+#include "mavstack/config/config_node.hpp"
+#include "mavstack/dds/endpoint.hpp"
+#include "mavstack/msg/control.h"
+#include "mavstack/msg/sensors.h"
+#include "mavstack/msg/state.h"
+#include "mavstack/msg/status.h"
+#include "mavstack/msg/trajectory.h"
+#include "mavstack/position_control/inversion_controller.hpp"
+#include "mavstack/position_control/inversion_controller_config.hpp"
+#include "mavstack/rate_control/rate_controller_config.hpp"
+#include "mavstack/runtime/process.hpp"
+#include "trajectory_conversions.hpp"
+
+namespace mavstack {
+namespace {
+constexpr double kTimeoutS = 15.0;
+
+// Runs one process spec in a thread until the test ends.
+class HostedProcess {
+ public:
+  explicit HostedProcess(const std::string& yaml)
+      : spec_(runtime::load_process_spec(config::ConfigNode::load_string(yaml, "test_process.yaml"),
+                                         runtime::builtin_registry())),
+        thread_([this] { runtime::run_process(spec_, stop_); }) {}
+  ~HostedProcess() {
+    stop_ = true;
+    thread_.join();
+  }
+
+ private:
+  runtime::ProcessSpec spec_;
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
+};
+
+template <class T>
+class Inbox {
+ public:
+  void put(const T& v) {
+    std::lock_guard<std::mutex> lock(m_);
+    items_.push_back(v);
+    cv_.notify_all();
+  }
+  bool wait_for(std::size_t n, double timeout_s) {
+    std::unique_lock<std::mutex> lock(m_);
+    return cv_.wait_for(lock, std::chrono::duration<double>(timeout_s), [&] { return items_.size() >= n; });
+  }
+  std::vector<T> items() {
+    std::lock_guard<std::mutex> lock(m_);
+    return items_;
+  }
+
+ private:
+  std::mutex m_;
+  std::condition_variable cv_;
+  std::vector<T> items_;
+};
+
+dds::Participant participant_on(int domain) {
+  dds::ParticipantOptions o;
+  o.domain_id = domain;
+  o.name = "control_nodes_test";
+  return dds::Participant(o);
+}
+
+msg::VehicleState state_at(std::uint64_t stamp_ns) {
+  msg::VehicleState s;
+  s.header().stamp_ns(stamp_ns);
+  s.header().sample_stamp_ns(stamp_ns);
+  s.p_W({0.1, -0.2, 0.9});
+  s.v_W({0.05, 0.0, -0.1});
+  s.a_W({0.2, -0.1, 0.05});
+  const Eigen::Quaterniond q(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(0.05, Eigen::Vector3d::UnitX()));
+  s.q_WB({q.w(), q.x(), q.y(), q.z()});
+  s.status_flags(msg::STATE_OK);
+  return s;
+}
+
+trajectory::StampedTrajectory straight_line(std::uint64_t start_ns) {
+  trajectory::Segment seg;
+  seg.duration_s = 4.0;
+  seg.coefficients = Eigen::Matrix<double, 4, Eigen::Dynamic>::Zero(4, 11);
+  seg.coefficients(0, 3) = 0.02;   // x = 0.02 t^3: non-zero v, a, j at the sampled time
+  seg.coefficients(2, 0) = 1.0;    // z = 1 m
+  seg.coefficients(3, 1) = 0.1;    // yaw rate 0.1 rad/s
+  return trajectory::StampedTrajectory{trajectory::PiecewisePolynomial({seg}), start_ns, 5, 3};
+}
+
+// position_controller answers a state with the core's command for that state and the latched trajectory.
+TEST(ControlNodes, PositionControllerOutputEqualsCoreOnSameInput) {
+  constexpr int kDomain = 66;
+  HostedProcess node("process: {name: pc, domain_id: 66, status_period_s: 0.05}\n"
+                     "components: [{name: pc, type: position_controller}]\n");
+  dds::Participant p = participant_on(kDomain);
+  Inbox<msg::RateThrustCommand> commands;
+  std::atomic<std::uint64_t> trajectories_seen{0};
+  dds::Reader<msg::RateThrustCommand> reader(p, "rate_thrust_command",
+                                             [&](const msg::RateThrustCommand& c, const dds::SampleInfo&) { commands.put(c); });
+  dds::Reader<msg::ComponentStatus> status(p, "status", [&](const msg::ComponentStatus& s, const dds::SampleInfo&) {
+    for (const auto& c : s.counters()) {
+      if (c.name() == "trajectories") trajectories_seen = c.value();
+    }
+  });
+  dds::Writer<msg::Trajectory> traj_writer(p, "trajectory");
+  dds::Writer<msg::VehicleState> state_writer(p, "vehicle_state");
+  ASSERT_TRUE(state_writer.wait_for_matched(1, kTimeoutS));
+  ASSERT_TRUE(reader.wait_for_matched(1, kTimeoutS));
+
+  const std::uint64_t t0 = 10'000'000'000ull;
+  const trajectory::StampedTrajectory traj = straight_line(t0);
+  msg::Trajectory tm = trajectory::to_msg(traj, t0);
+  traj_writer.publish(tm);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(kTimeoutS);
+  while (trajectories_seen.load() < 1 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ASSERT_EQ(trajectories_seen.load(), 1u) << "trajectory not taken by the node";
+
+  const std::uint64_t stamp = t0 + 1'500'000'000ull;  // 1.5 s into the trajectory
+  msg::VehicleState s = state_at(stamp);
+  state_writer.publish(s);
+  ASSERT_TRUE(commands.wait_for(1, kTimeoutS));
+  const msg::RateThrustCommand got = commands.items().front();
+
+  position_control::InversionController core(position_control::InversionControllerConfig{});
+  position_control::ControllerState cs;
+  cs.stamp_ns = stamp;
+  cs.p_W = Eigen::Vector3d(0.1, -0.2, 0.9);
+  cs.v_W = Eigen::Vector3d(0.05, 0.0, -0.1);
+  cs.a_W = Eigen::Vector3d(0.2, -0.1, 0.05);
+  cs.q_WB = Eigen::Quaterniond(s.q_WB()[0], s.q_WB()[1], s.q_WB()[2], s.q_WB()[3]);
+  const position_control::PositionCommand want =
+      core.update(cs, position_control::ActiveTrajectory{&traj.polynomial, traj.start_time_ns});
+  EXPECT_EQ(got.header().stamp_ns(), stamp);
+  EXPECT_EQ(got.thrust_m_s2(), want.thrust);
+  EXPECT_EQ(got.w_cmd_B()[0], want.w_cmd_B.x());
+  EXPECT_EQ(got.w_cmd_B()[1], want.w_cmd_B.y());
+  EXPECT_EQ(got.w_cmd_B()[2], want.w_cmd_B.z());
+  EXPECT_EQ(got.status_flags() & msg::CONTROL_NO_TRAJECTORY, 0u);
+  EXPECT_EQ(got.status_flags() & msg::CONTROL_FALLBACK, 0u);
+}
+
+// rate_controller: u = K_w (w_cmd - (gyro - bias)) with the latest command; without a fresh command,
+// the flagged fallback with hover thrust.
+TEST(ControlNodes, RateControllerAppliesGainsToBiasCorrectedRates) {
+  constexpr int kDomain = 67;
+  HostedProcess node("process: {name: rc, domain_id: 67}\n"
+                     "components: [{name: rc, type: rate_controller, config: {k_w: [20, 18, 8]}}]\n");
+  dds::Participant p = participant_on(kDomain);
+  Inbox<msg::AngularAccelThrust> outputs;
+  dds::Reader<msg::AngularAccelThrust> reader(p, "angular_accel_thrust",
+                                              [&](const msg::AngularAccelThrust& o, const dds::SampleInfo&) { outputs.put(o); });
+  dds::Writer<msg::ImuSample> imu_writer(p, "imu");
+  dds::Writer<msg::RateThrustCommand> cmd_writer(p, "rate_thrust_command");
+  dds::Writer<msg::VehicleState> state_writer(p, "vehicle_state");
+  ASSERT_TRUE(imu_writer.wait_for_matched(1, kTimeoutS));
+  ASSERT_TRUE(cmd_writer.wait_for_matched(1, kTimeoutS));
+  ASSERT_TRUE(state_writer.wait_for_matched(1, kTimeoutS));
+  ASSERT_TRUE(reader.wait_for_matched(1, kTimeoutS));
+
+  // No command yet: fallback, hover thrust (the default fallback_thrust, g).
+  msg::ImuSample imu;
+  imu.header().stamp_ns(1'000'000'000ull);
+  imu.gyro_B({0.5, -0.25, 1.0});
+  imu_writer.publish(imu);
+  ASSERT_TRUE(outputs.wait_for(1, kTimeoutS));
+  EXPECT_NE(outputs.items()[0].status_flags() & msg::CONTROL_FALLBACK, 0u);
+  EXPECT_EQ(outputs.items()[0].thrust_m_s2(), rate_control::RateControllerConfig{}.fallback_thrust);
+
+  msg::VehicleState s = state_at(1'000'500'000ull);
+  s.gyro_bias_B({0.125, 0.25, -0.5});
+  state_writer.publish(s);
+  msg::RateThrustCommand c;
+  c.header().stamp_ns(1'001'000'000ull);
+  c.w_cmd_B({1.0, 2.0, -1.0});
+  c.thrust_m_s2(10.5);
+  cmd_writer.publish(c);
+  // The node reads the three topics on different threads: resend the IMU sample (new stamps) until an
+  // output reflects both the command and the bias, bounded.
+  bool ok = false;
+  for (int i = 0; i < 200 && !ok; ++i) {
+    imu.header().stamp_ns(1'002'000'000ull + static_cast<std::uint64_t>(i) * 1'000'000ull);
+    imu_writer.publish(imu);
+    if (!outputs.wait_for(static_cast<std::size_t>(i) + 2, 1.0)) continue;
+    const msg::AngularAccelThrust o = outputs.items().back();
+    ok = o.status_flags() == 0u && o.thrust_m_s2() == 10.5 && o.w_dot_cmd_B()[0] == 20.0 * (1.0 - 0.375);
+  }
+  ASSERT_TRUE(ok) << "no output with command and bias applied";
+  const msg::AngularAccelThrust o = outputs.items().back();
+  EXPECT_EQ(o.w_dot_cmd_B()[1], 18.0 * (2.0 - (-0.25 - 0.25)));
+  EXPECT_EQ(o.w_dot_cmd_B()[2], 8.0 * (-1.0 - (1.0 + 0.5)));
+}
+}  // namespace
+}  // namespace mavstack
