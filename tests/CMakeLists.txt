@@ -65,5 +65,6 @@ add_subdirectory(plugins)
 # Control nodes over DDS answer exactly what their cores compute.
 add_executable(control_nodes_test control/control_nodes_test.cpp)
 target_link_libraries(control_nodes_test PRIVATE mavstack::builtin mavstack::runtime mavstack::dds mavstack::config
-  mavstack::position_control mavstack::rate_control mavstack::trajectory_msg GTest::gtest_main)
+  mavstack::position_control mavstack::rate_control mavstack::allocation mavstack::trajectory_msg GTest::gtest_main)
+target_compile_definitions(control_nodes_test PRIVATE MAVSTACK_SOURCE_DIR="${MAVSTACK_SOURCE_DIR}")
 gtest_discover_tests(control_nodes_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)

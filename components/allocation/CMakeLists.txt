@@ -47,3 +47,18 @@ if(MAVSTACK_BUILD_BENCHMARKS)
   target_compile_definitions(allocation_callgrind_driver PRIVATE
     MAVSTACK_SOURCE_DIR="${MAVSTACK_SOURCE_DIR}")
 endif()
+
+# DDS node (component "allocator") and its DDS-free conversions.
+add_library(mavstack_allocation_conversions node/allocation_conversions.cpp)
+target_include_directories(mavstack_allocation_conversions PUBLIC node)
+target_link_libraries(mavstack_allocation_conversions PUBLIC mavstack::allocation mavstack::idl)
+add_library(mavstack_allocation_node node/allocation_node.cpp)
+add_library(mavstack::allocation_node ALIAS mavstack_allocation_node)
+target_include_directories(mavstack_allocation_node PUBLIC node)
+target_link_libraries(mavstack_allocation_node
+  PUBLIC mavstack::runtime mavstack::allocation PRIVATE mavstack_allocation_conversions mavstack::dds mavstack::common)
+if(MAVSTACK_BUILD_TESTS)
+  add_executable(allocation_conversions_test test/allocation_conversions_test.cpp)
+  target_link_libraries(allocation_conversions_test PRIVATE mavstack_allocation_conversions GTest::gtest_main)
+  gtest_discover_tests(allocation_conversions_test)
+endif()

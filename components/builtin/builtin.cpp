@@ -1,5 +1,6 @@
 // Every component type built into mavstack, registered explicitly: greppable, and nothing can be
 // dropped by the linker as self-registering static objects can be.
+#include "allocation_node.hpp"
 #include "demo_nodes.hpp"
 #include "mavstack/position_control/inversion_controller_config.hpp"
 #include "mavstack/rate_control/rate_controller_config.hpp"
@@ -17,6 +18,8 @@ void register_builtin_components(ComponentRegistry& registry) {
                &position_control::load_inversion_controller_config, &position_control::make_position_control_node);
   registry.add("rate_controller", "proportional body-rate loop (imu -> angular_accel_thrust)",
                &rate_control::load_rate_controller_config, &rate_control::make_rate_control_node);
+  registry.add("allocator", "control allocation, Eq. 17 (angular_accel_thrust -> rotor_command)",
+               &allocation::load_allocation_node_config, &allocation::make_allocation_node);
 }
 }  // namespace mavstack::runtime
 

@@ -8,6 +8,8 @@
 #include <mutex>
 #include <thread>
 
+#include "mavstack/allocation/allocation_setup.hpp"
+#include "mavstack/allocation/geometry_registry.hpp"
 #include "mavstack/config/config_node.hpp"
 #include "mavstack/dds/endpoint.hpp"
 #include "mavstack/msg/control.h"
@@ -97,10 +99,13 @@ trajectory::StampedTrajectory straight_line(std::uint64_t start_ns) {
 }
 
 // position_controller answers a state with the core's command for that state and the latched trajectory.
+// With the acceleration filter and the yaw integral off the law is memoryless, so every answered state
+// can be checked against a fresh core, whichever states best effort delivered.
 TEST(ControlNodes, PositionControllerOutputEqualsCoreOnSameInput) {
   constexpr int kDomain = 66;
   HostedProcess node("process: {name: pc, domain_id: 66, status_period_s: 0.05}\n"
-                     "components: [{name: pc, type: position_controller}]\n");
+                     "components: [{name: pc, type: position_controller,"
+                     " config: {accel_filter_cutoff_hz: 0, yaw_ki: 0}}]\n");
   dds::Participant p = participant_on(kDomain);
   Inbox<msg::RateThrustCommand> commands;
   std::atomic<std::uint64_t> trajectories_seen{0};
@@ -126,28 +131,36 @@ TEST(ControlNodes, PositionControllerOutputEqualsCoreOnSameInput) {
   }
   ASSERT_EQ(trajectories_seen.load(), 1u) << "trajectory not taken by the node";
 
-  const std::uint64_t stamp = t0 + 1'500'000'000ull;  // 1.5 s into the trajectory
-  msg::VehicleState s = state_at(stamp);
-  state_writer.publish(s);
-  ASSERT_TRUE(commands.wait_for(1, kTimeoutS));
-  const msg::RateThrustCommand got = commands.items().front();
-
-  position_control::InversionController core(position_control::InversionControllerConfig{});
-  position_control::ControllerState cs;
-  cs.stamp_ns = stamp;
-  cs.p_W = Eigen::Vector3d(0.1, -0.2, 0.9);
-  cs.v_W = Eigen::Vector3d(0.05, 0.0, -0.1);
-  cs.a_W = Eigen::Vector3d(0.2, -0.1, 0.05);
-  cs.q_WB = Eigen::Quaterniond(s.q_WB()[0], s.q_WB()[1], s.q_WB()[2], s.q_WB()[3]);
-  const position_control::PositionCommand want =
-      core.update(cs, position_control::ActiveTrajectory{&traj.polynomial, traj.start_time_ns});
-  EXPECT_EQ(got.header().stamp_ns(), stamp);
-  EXPECT_EQ(got.thrust_m_s2(), want.thrust);
-  EXPECT_EQ(got.w_cmd_B()[0], want.w_cmd_B.x());
-  EXPECT_EQ(got.w_cmd_B()[1], want.w_cmd_B.y());
-  EXPECT_EQ(got.w_cmd_B()[2], want.w_cmd_B.z());
-  EXPECT_EQ(got.status_flags() & msg::CONTROL_NO_TRAJECTORY, 0u);
-  EXPECT_EQ(got.status_flags() & msg::CONTROL_FALLBACK, 0u);
+  position_control::InversionControllerConfig config;
+  config.accel_filter_cutoff_hz = 0.0;
+  config.yaw_ki = 0.0;
+  // States 1 ms apart from 1.5 s into the trajectory, until 20 have been answered (bounded).
+  std::uint64_t stamp = t0 + 1'500'000'000ull;
+  for (int i = 0; i < 2000 && commands.items().size() < 20; ++i, stamp += 1'000'000ull) {
+    msg::VehicleState s = state_at(stamp);
+    state_writer.publish(s);
+    commands.wait_for(commands.items().size() + 1, 0.002);
+  }
+  const auto got = commands.items();
+  ASSERT_GE(got.size(), 20u);
+  for (const msg::RateThrustCommand& c : got) {
+    const std::uint64_t st = c.header().stamp_ns();
+    const msg::VehicleState s = state_at(st);
+    position_control::InversionController core(config);
+    position_control::ControllerState cs;
+    cs.stamp_ns = st;
+    cs.p_W = Eigen::Vector3d(s.p_W()[0], s.p_W()[1], s.p_W()[2]);
+    cs.v_W = Eigen::Vector3d(s.v_W()[0], s.v_W()[1], s.v_W()[2]);
+    cs.a_W = Eigen::Vector3d(s.a_W()[0], s.a_W()[1], s.a_W()[2]);
+    cs.q_WB = Eigen::Quaterniond(s.q_WB()[0], s.q_WB()[1], s.q_WB()[2], s.q_WB()[3]);
+    const position_control::PositionCommand want =
+        core.update(cs, position_control::ActiveTrajectory{&traj.polynomial, traj.start_time_ns});
+    EXPECT_EQ(c.thrust_m_s2(), want.thrust) << st;
+    EXPECT_EQ(c.w_cmd_B()[0], want.w_cmd_B.x()) << st;
+    EXPECT_EQ(c.w_cmd_B()[1], want.w_cmd_B.y()) << st;
+    EXPECT_EQ(c.w_cmd_B()[2], want.w_cmd_B.z()) << st;
+    EXPECT_EQ(c.status_flags() & (msg::CONTROL_NO_TRAJECTORY | msg::CONTROL_FALLBACK), 0u) << st;
+  }
 }
 
 // rate_controller: u = K_w (w_cmd - (gyro - bias)) with the latest command; without a fresh command,
@@ -169,29 +182,37 @@ TEST(ControlNodes, RateControllerAppliesGainsToBiasCorrectedRates) {
   ASSERT_TRUE(reader.wait_for_matched(1, kTimeoutS));
 
   // No command yet: fallback, hover thrust (the default fallback_thrust, g).
+  // (Best effort: resend, new stamps, until the node's side of the match delivers one.)
   msg::ImuSample imu;
-  imu.header().stamp_ns(1'000'000'000ull);
   imu.gyro_B({0.5, -0.25, 1.0});
-  imu_writer.publish(imu);
-  ASSERT_TRUE(outputs.wait_for(1, kTimeoutS));
+  for (int i = 0; i < 500 && outputs.items().empty(); ++i) {
+    imu.header().stamp_ns(900'000'000ull + static_cast<std::uint64_t>(i) * 100'000ull);
+    imu_writer.publish(imu);
+    outputs.wait_for(1, 0.01);
+  }
+  ASSERT_FALSE(outputs.items().empty());
   EXPECT_NE(outputs.items()[0].status_flags() & msg::CONTROL_FALLBACK, 0u);
   EXPECT_EQ(outputs.items()[0].thrust_m_s2(), rate_control::RateControllerConfig{}.fallback_thrust);
 
-  msg::VehicleState s = state_at(1'000'500'000ull);
+  // The node reads the three topics on different threads and best effort may drop any sample: send
+  // state, command and IMU sample together, with new stamps, until an output reflects command and bias.
+  msg::VehicleState s = state_at(1'000'000'000ull);
   s.gyro_bias_B({0.125, 0.25, -0.5});
-  state_writer.publish(s);
   msg::RateThrustCommand c;
-  c.header().stamp_ns(1'001'000'000ull);
   c.w_cmd_B({1.0, 2.0, -1.0});
   c.thrust_m_s2(10.5);
-  cmd_writer.publish(c);
-  // The node reads the three topics on different threads: resend the IMU sample (new stamps) until an
-  // output reflects both the command and the bias, bounded.
   bool ok = false;
-  for (int i = 0; i < 200 && !ok; ++i) {
-    imu.header().stamp_ns(1'002'000'000ull + static_cast<std::uint64_t>(i) * 1'000'000ull);
+  for (int i = 0; i < 300 && !ok; ++i) {
+    const std::uint64_t t = 1'002'000'000ull + static_cast<std::uint64_t>(i) * 1'000'000ull;
+    s.header().stamp_ns(t - 500'000ull);
+    state_writer.publish(s);
+    c.header().stamp_ns(t - 1'000'000ull);
+    cmd_writer.publish(c);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    imu.header().stamp_ns(t);
+    const std::size_t before = outputs.items().size();
     imu_writer.publish(imu);
-    if (!outputs.wait_for(static_cast<std::size_t>(i) + 2, 1.0)) continue;
+    if (!outputs.wait_for(before + 1, 0.05)) continue;
     const msg::AngularAccelThrust o = outputs.items().back();
     ok = o.status_flags() == 0u && o.thrust_m_s2() == 10.5 && o.w_dot_cmd_B()[0] == 20.0 * (1.0 - 0.375);
   }
@@ -199,6 +220,67 @@ TEST(ControlNodes, RateControllerAppliesGainsToBiasCorrectedRates) {
   const msg::AngularAccelThrust o = outputs.items().back();
   EXPECT_EQ(o.w_dot_cmd_B()[1], 18.0 * (2.0 - (-0.25 - 0.25)));
   EXPECT_EQ(o.w_dot_cmd_B()[2], 8.0 * (-1.0 - (1.0 + 0.5)));
+}
+// allocator: rotor speeds equal the core's for the same u_i, reproduce u_i through Eq. 18, and a
+// runtime failure set takes rotor 1 out (speed 0) and removes yaw from the attainable axes.
+TEST(ControlNodes, AllocatorAllocatesAndAppliesRuntimeRotorFailure) {
+  constexpr int kDomain = 68;
+  const std::string vehicle = std::string(MAVSTACK_SOURCE_DIR) + "/deploy/vehicles/firefly.yaml";
+  HostedProcess node("process: {name: al, domain_id: 68}\n"
+                     "components: [{name: al, type: allocator, config: {vehicle: " + vehicle + "}}]\n");
+  dds::Participant p = participant_on(kDomain);
+  Inbox<msg::RotorCommand> outputs;
+  dds::Reader<msg::RotorCommand> reader(p, "rotor_command",
+                                        [&](const msg::RotorCommand& o, const dds::SampleInfo&) { outputs.put(o); });
+  dds::Writer<msg::AngularAccelThrust> writer(p, "angular_accel_thrust");
+  dds::Writer<msg::RotorFailureSet> failures(p, "rotor_failures");
+  ASSERT_TRUE(writer.wait_for_matched(1, kTimeoutS));
+  ASSERT_TRUE(failures.wait_for_matched(1, kTimeoutS));
+  ASSERT_TRUE(reader.wait_for_matched(1, kTimeoutS));
+
+  allocation::GeometryRegistry registry;
+  allocation::register_builtin_geometries(registry);
+  allocation::Allocator core = allocation::make_allocator(allocation::load_allocation_file(vehicle, &registry));
+  const Eigen::Vector4d u(0.5, -0.3, 0.1, 9.81);
+  msg::AngularAccelThrust m;
+  m.header().stamp_ns(1000);
+  m.w_dot_cmd_B({u[0], u[1], u[2]});
+  m.thrust_m_s2(u[3]);
+  for (int i = 0; i < 500 && outputs.items().empty(); ++i) {
+    writer.publish(m);
+    outputs.wait_for(1, 0.01);
+  }
+  ASSERT_FALSE(outputs.items().empty());
+  const msg::RotorCommand got = outputs.items()[0];
+  const allocation::AllocationResult want = core.allocate(u);
+  ASSERT_EQ(got.rotor_count(), 6);
+  allocation::RotorVector n2(6);
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_EQ(got.speed_rad_s()[static_cast<std::size_t>(i)], want.rotor_speeds_rad_s[i]) << i;
+    n2[i] = got.speed_rad_s()[static_cast<std::size_t>(i)] * got.speed_rad_s()[static_cast<std::size_t>(i)];
+  }
+  EXPECT_LT((core.request_from(n2) - u).norm(), 1e-9 * u.norm());
+  EXPECT_EQ(got.status_flags() & msg::CONTROL_SATURATED, 0u);
+  EXPECT_EQ(got.attainable_axes(), 15u);
+
+  msg::RotorFailureSet f;
+  f.rotor_count(6);
+  f.failed()[0] = true;
+  failures.publish(f);
+  bool failed_applied = false;
+  for (int i = 0; i < 200 && !failed_applied; ++i) {
+    m.header().stamp_ns(2000 + static_cast<std::uint64_t>(i));
+    m.w_dot_cmd_B({0.0, 0.0, 0.0});
+    const std::size_t before = outputs.items().size();
+    writer.publish(m);
+    if (!outputs.wait_for(before + 1, 0.05)) continue;
+    failed_applied = outputs.items().back().speed_rad_s()[0] == 0.0;
+  }
+  ASSERT_TRUE(failed_applied) << "failure set not applied";
+  const msg::RotorCommand after = outputs.items().back();
+  EXPECT_EQ(after.attainable_axes() & 4u, 0u) << "yaw reported attainable with a rotor lost";
+  EXPECT_EQ(after.attainable_axes() & 11u, 11u) << "roll, pitch and thrust stay attainable";
+  for (int i = 1; i < 6; ++i) EXPECT_GE(after.speed_rad_s()[static_cast<std::size_t>(i)], 100.0 - 1e-9);
 }
 }  // namespace
 }  // namespace mavstack
