@@ -68,3 +68,9 @@ target_link_libraries(control_nodes_test PRIVATE mavstack::builtin mavstack::run
   mavstack::position_control mavstack::rate_control mavstack::allocation mavstack::trajectory_msg GTest::gtest_main)
 target_compile_definitions(control_nodes_test PRIVATE MAVSTACK_SOURCE_DIR="${MAVSTACK_SOURCE_DIR}")
 gtest_discover_tests(control_nodes_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
+
+# The trajectory service over DDS: accepted requests published as planned, bad ones rejected with a reason.
+add_executable(trajectory_service_test trajectory/trajectory_service_test.cpp)
+target_link_libraries(trajectory_service_test PRIVATE mavstack::builtin mavstack::runtime mavstack::dds mavstack::config
+  mavstack::trajectory mavstack::trajectory_msg mavstack_trajectory_service_conversions GTest::gtest_main)
+gtest_discover_tests(trajectory_service_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)

@@ -6,6 +6,8 @@
 #include "mavstack/rate_control/rate_controller_config.hpp"
 #include "position_control_node.hpp"
 #include "rate_control_node.hpp"
+#include "mavstack/trajectory/trajectory_request_config.hpp"
+#include "trajectory_service_node.hpp"
 #include "mavstack/runtime/component.hpp"
 
 namespace mavstack::runtime {
@@ -20,6 +22,8 @@ void register_builtin_components(ComponentRegistry& registry) {
                &rate_control::load_rate_controller_config, &rate_control::make_rate_control_node);
   registry.add("allocator", "control allocation, Eq. 17 (angular_accel_thrust -> rotor_command)",
                &allocation::load_allocation_node_config, &allocation::make_allocation_node);
+  registry.add("trajectory_service", "minimum-derivative trajectory planning, Sec. IV (trajectory_request -> trajectory)",
+               &trajectory::load_trajectory_service_config, &trajectory::make_trajectory_service_node);
 }
 }  // namespace mavstack::runtime
 

@@ -48,3 +48,15 @@ if(MAVSTACK_BUILD_TESTS)
   target_link_libraries(trajectory_msg_test PRIVATE mavstack::trajectory_msg GTest::gtest_main)
   gtest_discover_tests(trajectory_msg_test)
 endif()
+
+# Trajectory service DDS node (component "trajectory_service") and its DDS-free conversions.
+add_library(mavstack_trajectory_service_conversions node/trajectory_service_conversions.cpp)
+target_include_directories(mavstack_trajectory_service_conversions PUBLIC node)
+target_link_libraries(mavstack_trajectory_service_conversions
+  PUBLIC mavstack::trajectory mavstack::idl PRIVATE mavstack::common)
+add_library(mavstack_trajectory_service_node node/trajectory_service_node.cpp)
+add_library(mavstack::trajectory_service_node ALIAS mavstack_trajectory_service_node)
+target_include_directories(mavstack_trajectory_service_node PUBLIC node)
+target_link_libraries(mavstack_trajectory_service_node
+  PUBLIC mavstack::runtime mavstack::trajectory
+  PRIVATE mavstack_trajectory_service_conversions mavstack::trajectory_msg mavstack::dds mavstack::common)

@@ -1,0 +1,61 @@
+#include "trajectory_service_conversions.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "mavstack/common/eigen_arrays.hpp"
+
+namespace mavstack::trajectory {
+namespace {
+Objective objective_of(msg::OptimizedDerivative o) {
+  switch (o) {
+    case msg::OPTIMIZE_VELOCITY: return Objective::kVelocity;
+    case msg::OPTIMIZE_ACCELERATION: return Objective::kAcceleration;
+    case msg::OPTIMIZE_SNAP: return Objective::kSnap;
+    default: return Objective::kJerk;
+  }
+}
+double limit_of(double v) { return v == 0.0 ? std::numeric_limits<double>::infinity() : v; }
+}  // namespace
+
+std::variant<TrajectoryRequest, Rejection> to_core(const msg::TrajectoryRequest& message,
+                                                   const std::optional<CurrentReference>& current) {
+  TrajectoryRequest r;
+  if (message.start_from_current()) {
+    if (!current) return Rejection{"start_from_current", "no vehicle state received yet"};
+    WaypointRequest w;
+    w.position_W = current->p_W;
+    w.yaw = current->yaw;
+    r.waypoints.push_back(w);
+  }
+  for (const msg::Waypoint& m : message.waypoints()) {
+    WaypointRequest w;
+    w.position_W = to_eigen(m.p_W());
+    w.yaw = m.yaw();
+    const std::array<const std::array<double, 3>*, 4> values{&m.v_W(), &m.a_W(), &m.j_W(), &m.s_W()};
+    for (int n = 0; n < 4; ++n) {
+      if ((m.fixed_derivatives() & (2u << n)) != 0u) w.derivatives_W[static_cast<std::size_t>(n)] = to_eigen(*values[static_cast<std::size_t>(n)]);
+    }
+    r.waypoints.push_back(w);
+  }
+  r.optimize = objective_of(message.optimize());
+  r.degree = message.degree() == 0 ? 10 : message.degree();
+  r.limits.max = {limit_of(message.v_max()), limit_of(message.a_max()), limit_of(message.j_max()),
+                  limit_of(message.s_max())};
+  r.segment_times_s.assign(message.segment_times().begin(), message.segment_times().end());
+  return r;
+}
+
+msg::TrajectoryReply make_reply(const msg::TrajectoryRequest& request, bool accepted, const std::string& reason,
+                                std::uint64_t trajectory_id, double total_duration_s, std::uint64_t stamp_ns) {
+  msg::TrajectoryReply reply;
+  reply.header().stamp_ns(stamp_ns);
+  reply.header().sample_stamp_ns(request.header().stamp_ns());
+  reply.request_id(request.request_id());
+  reply.accepted(accepted);
+  reply.reason(reason.substr(0, 255));
+  reply.trajectory_id(accepted ? trajectory_id : 0);
+  reply.total_duration_s(accepted ? total_duration_s : 0.0);
+  return reply;
+}
+}  // namespace mavstack::trajectory
