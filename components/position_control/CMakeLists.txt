@@ -20,7 +20,8 @@ endif()
 if(MAVSTACK_BUILD_BENCHMARKS)
   add_executable(control_tick_bench bench/control_tick_bench.cpp)
   target_link_libraries(control_tick_bench
-    PRIVATE mavstack::position_control mavstack::rate_control benchmark::benchmark)
+    PRIVATE mavstack::position_control mavstack::rate_control mavstack::allocation benchmark::benchmark)
+  target_compile_definitions(control_tick_bench PRIVATE MAVSTACK_SOURCE_DIR="${MAVSTACK_SOURCE_DIR}")
 endif()
 
 # DDS node (component "position_controller") and its DDS-free conversions.

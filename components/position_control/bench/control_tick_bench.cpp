@@ -1,5 +1,5 @@
-// One outer-loop update (with trajectory sampling, D = 10, 10 segments) and one rate-loop update,
-// the two control parts of a 1 kHz tick; allocation is added by the lead into a full tick.
+// One 1 kHz control tick: outer-loop update (with trajectory sampling, D = 10, 10 segments), rate-loop
+// update and allocation (Eq. 17) on the FireFly hexa_x, and each part alone.
 //   control_tick_bench                    Google Benchmark timings
 //   control_tick_bench --callgrind N      N ticks only, for valgrind --tool=callgrind
 //                                         --toggle-collect='*run_ticks*' (Ir / N per tick)
@@ -8,10 +8,13 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <cstdio>
 #include <cstring>
 #include <random>
 #include <vector>
 
+#include "mavstack/allocation/allocation_setup.hpp"
+#include "mavstack/allocation/geometry_registry.hpp"
 #include "mavstack/position_control/inversion_controller.hpp"
 #include "mavstack/rate_control/command_watchdog.hpp"
 #include "mavstack/rate_control/rate_controller.hpp"
@@ -63,7 +66,7 @@ std::vector<Tick> make_ticks(const trajectory::PiecewisePolynomial& poly) {
     Eigen::Matrix3d R;
     R << x_B, z_B.cross(x_B), z_B;
     t.state.q_WB = Eigen::Quaterniond(R);
-    t.w_meas_B = Eigen::Vector3d(0.1, -0.05, 0.02);
+    t.w_meas_B = Eigen::Vector3d(0.05, -0.03, 0.02);  // tracking error added to the command
   }
   return ticks;
 }
@@ -74,6 +77,12 @@ struct Loop {
   position_control::InversionController outer{position_control::InversionControllerConfig{}};
   rate_control::RateController rate{rate_control::RateControllerConfig{}};
   rate_control::CommandWatchdog watchdog{rate_control::RateControllerConfig{}};
+  allocation::Allocator allocator = [] {
+    allocation::GeometryRegistry registry;
+    allocation::register_builtin_geometries(registry);
+    return allocation::make_allocator(
+        allocation::load_allocation_file(MAVSTACK_SOURCE_DIR "/deploy/vehicles/firefly.yaml", &registry));
+  }();
   std::uint64_t start_ns{1'000'000'000};
   std::uint64_t stamp_ns{1'000'000'000};
   int i{0};
@@ -103,7 +112,9 @@ struct Loop {
     latest.command.w_cmd_B = c.w_cmd_B;
     latest.command.thrust = c.thrust;
     const rate_control::CommandSelection sel = watchdog.select(latest, stamp_ns, ticks[static_cast<std::size_t>(i)].state.q_WB);
-    return rate.update(sel.command, ticks[static_cast<std::size_t>(i)].w_meas_B);
+    // The measured rates track the command with a small error, as in flight; a fixed gyro reading
+    // would ask the allocator for angular accelerations the FireFly cannot give (yaw saturates).
+    return rate.update(sel.command, c.w_cmd_B + ticks[static_cast<std::size_t>(i)].w_meas_B);
   }
 };
 
@@ -148,12 +159,26 @@ void BM_OuterPlusRate(benchmark::State& st) {
 }
 BENCHMARK(BM_OuterPlusRate);
 
-// The fixed-count driver for callgrind (outside Google Benchmark's adaptive loop).
+// The whole tick: outer loop -> rate loop -> allocation.
+void BM_FullTick(benchmark::State& st) {
+  Loop loop;
+  for (auto _ : st) {
+    const position_control::PositionCommand c = loop.outer_update();
+    const rate_control::RateOutput u = loop.rate_update(c);
+    benchmark::DoNotOptimize(loop.allocator.allocate(Eigen::Vector4d(u.w_dot_cmd_B.x(), u.w_dot_cmd_B.y(), u.w_dot_cmd_B.z(), u.thrust)));
+    loop.advance();
+  }
+}
+BENCHMARK(BM_FullTick);
+
+// The fixed-count driver for callgrind (outside Google Benchmark's adaptive loop): full ticks.
 __attribute__((noinline)) double run_ticks(Loop& loop, long n) {
   double sink = 0.0;
   for (long k = 0; k < n; ++k) {
     const position_control::PositionCommand c = loop.outer_update();
-    sink += loop.rate_update(c).w_dot_cmd_B.x();
+    const rate_control::RateOutput u = loop.rate_update(c);
+    sink += loop.allocator.allocate(Eigen::Vector4d(u.w_dot_cmd_B.x(), u.w_dot_cmd_B.y(), u.w_dot_cmd_B.z(), u.thrust))
+                .rotor_speeds_rad_s[0];
     loop.advance();
   }
   return sink;
@@ -161,6 +186,19 @@ __attribute__((noinline)) double run_ticks(Loop& loop, long n) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc == 2 && std::strcmp(argv[1], "--saturation") == 0) {
+    // How many ticks of one pass saturate the allocator (those take the LP path).
+    Loop loop;
+    int saturated = 0;
+    for (int k = 0; k < kTicksPerPass; ++k) {
+      const position_control::PositionCommand c = loop.outer_update();
+      const rate_control::RateOutput u = loop.rate_update(c);
+      saturated += loop.allocator.allocate(Eigen::Vector4d(u.w_dot_cmd_B.x(), u.w_dot_cmd_B.y(), u.w_dot_cmd_B.z(), u.thrust)).saturated;
+      loop.advance();
+    }
+    std::printf("%d of %d ticks saturated\n", saturated, kTicksPerPass);
+    return 0;
+  }
   if (argc == 3 && std::strcmp(argv[1], "--callgrind") == 0) {
     Loop loop;
     run_ticks(loop, 100);  // warm-up outside the counted call: first-call latch and filter start
