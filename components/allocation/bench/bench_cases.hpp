@@ -6,7 +6,7 @@
 
 namespace mavstack::allocation::bench {
 
-// The three FireFly cases of docs/benchmarks/allocation.md: a feasible request (Eq. 17 only), a
+// The three FireFly cases of docs/BENCHMARKS.md (allocation): a feasible request (Eq. 17 only), a
 // saturated one (yaw beyond reach at hover: the priority stages' linear programs), and hover with
 // rotor 1 lost (five-rotor A^+, yaw one-sided, so also the saturated path).
 struct Case {
