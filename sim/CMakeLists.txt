@@ -1,4 +1,4 @@
-# Plant simulator (issue 4): pure core here; the DDS node comes with the lead's node work.
+# Plant simulator (issue 4): pure core, DDS node (lockstep / real time), tests, benchmarks.
 add_library(mavstack_sim
   src/plant.cpp src/plant_model.cpp src/sim_config.cpp src/dryden_gusts.cpp src/sensor_models.cpp)
 add_library(mavstack::sim ALIAS mavstack_sim)
@@ -21,4 +21,28 @@ if(MAVSTACK_BUILD_BENCHMARKS)
   add_executable(plant_bench bench/plant_bench.cpp)
   target_link_libraries(plant_bench PRIVATE mavstack::sim benchmark::benchmark)
   target_compile_definitions(plant_bench PRIVATE MAVSTACK_SOURCE_DIR="${MAVSTACK_SOURCE_DIR}")
+endif()
+
+# DDS node (component "plant") and its DDS-free conversions.
+add_library(mavstack_sim_conversions node/plant_conversions.cpp)
+target_include_directories(mavstack_sim_conversions PUBLIC node)
+target_link_libraries(mavstack_sim_conversions PUBLIC mavstack::sim mavstack::allocation mavstack::idl PRIVATE mavstack::common)
+add_library(mavstack_sim_node node/plant_node.cpp)
+add_library(mavstack::sim_node ALIAS mavstack_sim_node)
+target_include_directories(mavstack_sim_node PUBLIC node)
+target_link_libraries(mavstack_sim_node
+  PUBLIC mavstack::runtime mavstack::sim mavstack::allocation
+  PRIVATE mavstack_sim_conversions mavstack::dds mavstack::config mavstack::common)
+if(MAVSTACK_BUILD_TESTS)
+  add_executable(plant_conversions_test test/plant_conversions_test.cpp)
+  target_link_libraries(plant_conversions_test PRIVATE mavstack_sim_conversions mavstack::config GTest::gtest_main)
+  target_compile_definitions(plant_conversions_test PRIVATE MAVSTACK_SOURCE_DIR="${MAVSTACK_SOURCE_DIR}")
+  gtest_discover_tests(plant_conversions_test)
+endif()
+if(MAVSTACK_BUILD_BENCHMARKS)
+  add_executable(lockstep_bench bench/lockstep_bench.cpp)
+  target_link_libraries(lockstep_bench PRIVATE mavstack::dds mavstack::common)
+  target_compile_definitions(lockstep_bench PRIVATE MAVSTACK_SOURCE_DIR="${MAVSTACK_SOURCE_DIR}"
+                                                    MAVSTACK_MAV="$<TARGET_FILE:mav>")
+  add_dependencies(lockstep_bench mav)
 endif()

@@ -74,3 +74,10 @@ add_executable(trajectory_service_test trajectory/trajectory_service_test.cpp)
 target_link_libraries(trajectory_service_test PRIVATE mavstack::builtin mavstack::runtime mavstack::dds mavstack::config
   mavstack::trajectory mavstack::trajectory_msg mavstack_trajectory_service_conversions GTest::gtest_main)
 gtest_discover_tests(trajectory_service_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
+
+# The plant node: lockstep over DDS equals the core bit for bit; timeouts re-requested and counted.
+add_executable(plant_node_test sim/plant_node_test.cpp)
+target_link_libraries(plant_node_test PRIVATE mavstack::builtin mavstack::runtime mavstack::dds mavstack::config
+  mavstack::sim mavstack_sim_conversions mavstack::allocation GTest::gtest_main)
+target_compile_definitions(plant_node_test PRIVATE MAVSTACK_SOURCE_DIR="${MAVSTACK_SOURCE_DIR}")
+gtest_discover_tests(plant_node_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)

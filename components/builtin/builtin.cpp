@@ -5,6 +5,7 @@
 #include "mavstack/position_control/inversion_controller_config.hpp"
 #include "mavstack/rate_control/rate_controller_config.hpp"
 #include "position_control_node.hpp"
+#include "plant_node.hpp"
 #include "rate_control_node.hpp"
 #include "mavstack/trajectory/trajectory_request_config.hpp"
 #include "trajectory_service_node.hpp"
@@ -24,6 +25,8 @@ void register_builtin_components(ComponentRegistry& registry) {
                &allocation::load_allocation_node_config, &allocation::make_allocation_node);
   registry.add("trajectory_service", "minimum-derivative trajectory planning, Sec. IV (trajectory_request -> trajectory)",
                &trajectory::load_trajectory_service_config, &trajectory::make_trajectory_service_node);
+  registry.add("plant", "multicopter plant simulator, lockstep or real time (rotor_command -> imu, pose, ...)",
+               &sim::load_plant_node_config, &sim::make_plant_node);
 }
 }  // namespace mavstack::runtime
 

@@ -12,18 +12,6 @@
 #include "mavstack/dds/endpoint.hpp"
 
 namespace mavstack::allocation {
-namespace {
-GeometryRegistry& process_registry() {
-  // One registry per process: a plugin library is loaded once however many allocators name it.
-  static GeometryRegistry registry = [] {
-    GeometryRegistry r;
-    register_builtin_geometries(r);
-    return r;
-  }();
-  return registry;
-}
-}  // namespace
-
 AllocationNodeConfig load_allocation_node_config(const config::ConfigNode& node) {
   node.reject_unknown_keys({"vehicle"});
   AllocationNodeConfig c;
@@ -31,7 +19,7 @@ AllocationNodeConfig load_allocation_node_config(const config::ConfigNode& node)
   if (std::filesystem::path(c.vehicle_file).is_relative()) {
     c.vehicle_file = (std::filesystem::path(node.file()).parent_path() / c.vehicle_file).lexically_normal().string();
   }
-  c.setup = load_allocation_file(c.vehicle_file, &process_registry());
+  c.setup = load_allocation_file(c.vehicle_file, &process_geometry_registry());
   return c;
 }
 

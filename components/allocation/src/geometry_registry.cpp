@@ -130,4 +130,13 @@ void register_builtin_geometries(GeometryRegistry& registry) {
   registry.add("generic", &make_generic);      // rotors listed in allocation.rotors
 }
 
+GeometryRegistry& process_geometry_registry() {
+  static GeometryRegistry registry = [] {
+    GeometryRegistry r;
+    register_builtin_geometries(r);
+    return r;
+  }();
+  return registry;
+}
+
 }  // namespace mavstack::allocation

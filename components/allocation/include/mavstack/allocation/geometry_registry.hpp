@@ -52,6 +52,10 @@ class GeometryRegistry {
 /// hexa_x, hexa_plus, quad_x, quad_plus, octo_x and generic, in that order.
 void register_builtin_geometries(GeometryRegistry& registry);
 
+/// The registry of this process, with the built-ins: allocator and simulator nodes share it, so a
+/// plugin library is loaded once however many components name it. Start-up only (not thread-safe).
+GeometryRegistry& process_geometry_registry();
+
 }  // namespace mavstack::allocation
 
 /// Defines the plugin entry point; `register_function` is `void f(GeometryRegistry&)`.

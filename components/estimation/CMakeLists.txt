@@ -1,0 +1,22 @@
+# State estimation (issue 5): error-state EKF core (pose + IMU, delayed poses); the DDS node is
+# the lead's.
+add_library(mavstack_estimation src/ekf.cpp src/ekf_config.cpp)
+add_library(mavstack::estimation ALIAS mavstack_estimation)
+target_include_directories(mavstack_estimation PUBLIC include)
+target_link_libraries(mavstack_estimation PUBLIC Eigen3::Eigen PRIVATE mavstack::config)
+
+if(MAVSTACK_BUILD_TESTS)
+  add_executable(estimation_test
+    test/ekf_test.cpp test/ekf_monte_carlo_test.cpp test/ekf_config_test.cpp)
+  target_include_directories(estimation_test PRIVATE test ${MAVSTACK_SOURCE_DIR}/sim/test)
+  # The plant core generates the data; the config test builds ConfigNodes itself.
+  target_link_libraries(estimation_test
+    PRIVATE mavstack::estimation mavstack::sim mavstack::config GTest::gtest_main)
+  target_compile_definitions(estimation_test PRIVATE MAVSTACK_SOURCE_DIR="${MAVSTACK_SOURCE_DIR}")
+  gtest_discover_tests(estimation_test DISCOVERY_TIMEOUT 30)
+endif()
+
+if(MAVSTACK_BUILD_BENCHMARKS)
+  add_executable(ekf_bench bench/ekf_bench.cpp)
+  target_link_libraries(ekf_bench PRIVATE mavstack::estimation benchmark::benchmark)
+endif()

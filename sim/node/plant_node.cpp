@@ -1,0 +1,247 @@
+#include "plant_node.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <filesystem>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "mavstack/allocation/geometry_registry.hpp"
+#include "mavstack/common/clock.hpp"
+#include "mavstack/common/log.hpp"
+#include "mavstack/config/config_node.hpp"
+#include "mavstack/dds/endpoint.hpp"
+#include "mavstack/sim/plant.hpp"
+#include "plant_conversions.hpp"
+
+namespace mavstack::sim {
+namespace {
+std::string relative_to(const config::ConfigNode& node, const std::string& path) {
+  if (!std::filesystem::path(path).is_relative()) return path;
+  return (std::filesystem::path(node.file()).parent_path() / path).lexically_normal().string();
+}
+}  // namespace
+
+PlantNodeConfig load_plant_node_config(const config::ConfigNode& node) {
+  node.reject_unknown_keys({"vehicle", "sim", "sim_file", "mode", "lockstep_timeout_s", "lockstep_retries",
+                            "duration_s", "wait_for_readers", "discovery_timeout_s"});
+  PlantNodeConfig c;
+  c.vehicle_file = relative_to(node, node.read_required<std::string>("vehicle"));
+  c.setup = allocation::load_allocation_file(c.vehicle_file, &allocation::process_geometry_registry());
+  node.check(!(node.has("sim") && node.has("sim_file")), "sim_file", "give either sim or sim_file, not both");
+  if (node.has("sim")) c.sim = load_sim_config(node.child("sim"));
+  if (node.has("sim_file")) c.sim = load_sim_file(relative_to(node, node.read_required<std::string>("sim_file")));
+  std::string mode = "lockstep";
+  node.read_optional("mode", &mode);
+  node.check(mode == "lockstep" || mode == "realtime", "mode", "expected lockstep or realtime, got '" + mode + "'");
+  c.mode = mode == "lockstep" ? ClockMode::kLockstep : ClockMode::kRealtime;
+  node.read_optional("lockstep_timeout_s", &c.lockstep_timeout_s);
+  node.read_optional("lockstep_retries", &c.lockstep_retries);
+  node.read_optional("duration_s", &c.duration_s);
+  node.read_optional("wait_for_readers", &c.wait_for_readers);
+  node.read_optional("discovery_timeout_s", &c.discovery_timeout_s);
+  node.check(c.lockstep_timeout_s > 0.0, "lockstep_timeout_s", "must be > 0");
+  node.check(c.lockstep_retries >= 0, "lockstep_retries", "must be >= 0");
+  node.check(c.duration_s >= 0.0, "duration_s", "must be >= 0 (0: until stopped)");
+  node.check(c.wait_for_readers >= 0, "wait_for_readers", "must be >= 0");
+  node.check(c.discovery_timeout_s > 0.0, "discovery_timeout_s", "must be > 0");
+  try {
+    // Built here so that a vehicle the physics cannot take (e.g. the lumped form) fails at load.
+    Plant probe(make_plant_model(c.setup.vehicle, rotors_from_geometry(*c.setup.geometry, c.setup.vehicle)), c.sim);
+  } catch (const std::invalid_argument& e) {
+    node.fail(std::string("vehicle ") + c.vehicle_file + " cannot be simulated: " + e.what());
+  }
+  return c;
+}
+
+namespace {
+class PlantNode : public runtime::Component {
+ public:
+  PlantNode(const runtime::ComponentContext& ctx, const PlantNodeConfig& config)
+      : name_(ctx.instance_name),
+        config_(config),
+        plant_(make_plant_model(config.setup.vehicle, rotors_from_geometry(*config.setup.geometry, config.setup.vehicle)),
+               config.sim),
+        step_ns_(static_cast<std::uint64_t>(config.sim.step_s * 1e9 + 0.5)),
+        imu_writer_(ctx.participant, "imu"),
+        pose_writer_(ctx.participant, "pose"),
+        speeds_writer_(ctx.participant, "rotor_speeds"),
+        truth_writer_(ctx.participant, "ground_truth"),
+        command_reader_(ctx.participant, "rotor_command",
+                        [this](const msg::RotorCommand& c, const dds::SampleInfo&) { on_command(c); }) {
+    command_.armed = false;
+    command_.speed_rad_s = RotorVector::Zero(plant_.rotor_count());
+  }
+  ~PlantNode() override { stop(); }
+
+  void start() override {
+    thread_ = std::thread([this] { run(); });
+  }
+  void stop() override {
+    running_ = false;
+    cv_.notify_all();
+    if (thread_.joinable()) thread_.join();
+  }
+
+  runtime::ComponentHealth health() const override {
+    runtime::ComponentHealth h;
+    h.counters = {{"steps", steps_.load()},
+                  {"sim_time_ms", sim_time_ns_.load() / 1000000},
+                  {"lockstep_timeouts", timeouts_.load()},
+                  {"lockstep_resends", resends_.load()},
+                  {"overruns", overruns_.load()},
+                  {"max_stall_us", max_stall_ns_.load() / 1000},
+                  {"bad_commands", bad_commands_.load()},
+                  {"faults", faults_.load()}};
+    if (timeouts_.load() > 0) {
+      h.level = 1;
+      h.message = std::to_string(timeouts_.load()) + " lockstep timeouts";
+    }
+    h.finished = finished_.load();
+    return h;
+  }
+
+ private:
+  void on_command(const msg::RotorCommand& m) {
+    const auto c = to_core(m, plant_.rotor_count());
+    if (!c) {
+      ++bad_commands_;
+      return;
+    }
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      command_ = *c;
+      command_stamp_ns_ = m.header().stamp_ns();
+      have_command_ = true;
+    }
+    cv_.notify_all();
+  }
+
+  void publish(const StepOutputs& out) {
+    for (const ImuSample& s : out.imu) {
+      last_imu_ = to_msg(s);
+      imu_writer_.publish(last_imu_);
+    }
+    for (const PoseMeasurement& s : out.pose) {
+      msg::PoseMeasurement m = to_msg(s, config_.sim.pose);
+      pose_writer_.publish(m);
+    }
+    for (const RotorSpeedMeasurement& s : out.rotor_speeds) {
+      msg::RotorSpeeds m = to_msg(s, plant_.model().rotor_speed_unit_rad_s);
+      speeds_writer_.publish(m);
+    }
+    for (const GroundTruth& s : out.ground_truth) {
+      msg::GroundTruth m = to_msg(s, plant_.rotor_count());
+      truth_writer_.publish(m);
+    }
+    for (const FaultEvent& f : out.faults) {
+      ++faults_;
+      log::warn(name_, "fault at t = " + std::to_string(static_cast<double>(f.stamp_ns) * 1e-9) + " s: kind " +
+                           std::to_string(static_cast<int>(f.kind)) +
+                           (f.rotor_index >= 0 ? ", rotor " + std::to_string(f.rotor_index + 1) : std::string()));
+    }
+  }
+
+  // The command answering the IMU sample stamped `stamp`, re-requested on a timeout; nullopt if none came.
+  std::optional<RotorCommand> await_answer(std::uint64_t stamp) {
+    for (int attempt = 0; attempt <= config_.lockstep_retries && running_; ++attempt) {
+      std::unique_lock<std::mutex> lock(mutex_);
+      if (cv_.wait_for(lock, std::chrono::duration<double>(config_.lockstep_timeout_s),
+                       [&] { return !running_ || (have_command_ && command_stamp_ns_ >= stamp); })) {
+        if (!running_) return std::nullopt;
+        return command_;
+      }
+      lock.unlock();
+      if (attempt < config_.lockstep_retries) {
+        ++resends_;
+        imu_writer_.write(last_imu_);  // same sample again: the answer or the request was lost
+      }
+    }
+    return std::nullopt;
+  }
+
+  void run() {
+    if (config_.wait_for_readers > 0 &&
+        !imu_writer_.wait_for_matched(config_.wait_for_readers, config_.discovery_timeout_s)) {
+      log::warn(name_, "fewer than " + std::to_string(config_.wait_for_readers) + " imu readers after " +
+                           std::to_string(config_.discovery_timeout_s) + " s; starting anyway");
+    }
+    if (config_.mode == ClockMode::kLockstep && !command_reader_.wait_for_matched(1, config_.discovery_timeout_s)) {
+      log::warn(name_, "no rotor_command writer matched: lockstep will time out on every step");
+    }
+    const std::uint64_t end_ns =
+        config_.duration_s > 0.0 ? static_cast<std::uint64_t>(config_.duration_s * 1e9 + 0.5) : UINT64_MAX;
+    StepOutputs out;
+    plant_.sample_initial(&out);
+    publish(out);
+    const std::uint64_t wall0 = clock::now_ns();
+    std::uint64_t last_wall = wall0;
+    std::uint64_t next_wall = wall0;
+    while (running_ && plant_.time_ns() < end_ns) {
+      RotorCommand command;
+      std::uint64_t dt = step_ns_;
+      if (config_.mode == ClockMode::kLockstep) {
+        const auto answer = await_answer(last_imu_.header().stamp_ns());
+        if (!running_) break;
+        if (answer) {
+          command = *answer;
+        } else {
+          ++timeouts_;
+          std::lock_guard<std::mutex> lock(mutex_);
+          command = command_;
+        }
+      } else {
+        next_wall += step_ns_;
+        clock::sleep_until_ns(next_wall);
+        const std::uint64_t now = clock::now_ns();
+        dt = now - last_wall;
+        last_wall = now;
+        if (dt > step_ns_ + step_ns_ / 2) {
+          ++overruns_;
+          if (dt - step_ns_ > max_stall_ns_) max_stall_ns_ = dt - step_ns_;
+        }
+        if (now > next_wall + 100 * step_ns_) next_wall = now;  // after a long stall: no burst of catch-up steps
+        std::lock_guard<std::mutex> lock(mutex_);
+        command = command_;
+      }
+      plant_.step(dt, command, &out);
+      publish(out);
+      ++steps_;
+      sim_time_ns_ = plant_.time_ns();
+    }
+    finished_ = plant_.time_ns() >= end_ns;
+    const double wall_s = static_cast<double>(clock::now_ns() - wall0) * 1e-9;
+    log::info(name_, "stopped at t = " + std::to_string(static_cast<double>(plant_.time_ns()) * 1e-9) + " s after " +
+                         std::to_string(wall_s) + " s wall, " + std::to_string(timeouts_.load()) + " lockstep timeouts, " +
+                         std::to_string(overruns_.load()) + " overruns");
+  }
+
+  std::string name_;
+  PlantNodeConfig config_;
+  Plant plant_;  // run() thread only
+  std::uint64_t step_ns_;
+  msg::ImuSample last_imu_;  // run() thread only
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  RotorCommand command_;               // guarded by mutex_
+  std::uint64_t command_stamp_ns_{0};  // guarded by mutex_
+  bool have_command_{false};           // guarded by mutex_
+  std::atomic<bool> running_{true}, finished_{false};
+  std::atomic<std::uint64_t> steps_{0}, sim_time_ns_{0}, timeouts_{0}, resends_{0}, overruns_{0}, max_stall_ns_{0},
+      bad_commands_{0}, faults_{0};
+  std::thread thread_;
+  dds::Writer<msg::ImuSample> imu_writer_;
+  dds::Writer<msg::PoseMeasurement> pose_writer_;
+  dds::Writer<msg::RotorSpeeds> speeds_writer_;
+  dds::Writer<msg::GroundTruth> truth_writer_;
+  dds::Reader<msg::RotorCommand> command_reader_;  // last: destroyed first
+};
+}  // namespace
+
+std::unique_ptr<runtime::Component> make_plant_node(const runtime::ComponentContext& context,
+                                                    const PlantNodeConfig& config) {
+  return std::make_unique<PlantNode>(context, config);
+}
+}  // namespace mavstack::sim

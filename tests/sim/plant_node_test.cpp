@@ -1,0 +1,135 @@
+// The plant node over DDS. Lockstep: one step per answered IMU sample, no sample skipped, and the same
+// trajectory, bit for bit, as the core stepped directly with the same commands; unanswered steps are
+// re-requested, then counted as timeouts while the clock goes on.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <mutex>
+#include <thread>
+
+#include "mavstack/allocation/allocation_setup.hpp"
+#include "mavstack/allocation/geometry_registry.hpp"
+#include "mavstack/config/config_node.hpp"
+#include "mavstack/dds/endpoint.hpp"
+#include "mavstack/msg/control.h"
+#include "mavstack/msg/sensors.h"
+#include "mavstack/runtime/process.hpp"
+#include "mavstack/sim/plant.hpp"
+#include "plant_conversions.hpp"
+
+namespace mavstack {
+namespace {
+const std::string kVehicle = std::string(MAVSTACK_SOURCE_DIR) + "/deploy/vehicles/firefly.yaml";
+const std::string kSim = std::string(MAVSTACK_SOURCE_DIR) + "/deploy/sim/default.yaml";
+
+std::uint64_t counter(const runtime::ProcessResult& r, const std::string& name) {
+  for (const auto& [k, v] : r.components.at(0).health.counters) {
+    if (k == name) return v;
+  }
+  ADD_FAILURE() << "no counter " << name;
+  return 0;
+}
+
+runtime::ProcessSpec plant_process(int domain, const std::string& extra) {
+  const std::string yaml = "process: {name: plant, domain_id: " + std::to_string(domain) +
+                           "}\ncomponents:\n  - {name: plant, type: plant, config: {vehicle: " + kVehicle +
+                           ", sim_file: " + kSim + ", " + extra + "}}\n";
+  return runtime::load_process_spec(config::ConfigNode::load_string(yaml, "plant_test.yaml"), runtime::builtin_registry());
+}
+
+TEST(PlantNode, LockstepMatchesTheCoreBitForBit) {
+  constexpr int kDomain = 74;
+  constexpr int kSteps = 500;
+  allocation::GeometryRegistry registry;
+  allocation::register_builtin_geometries(registry);
+  const allocation::AllocationSetup setup = allocation::load_allocation_file(kVehicle, &registry);
+  const double n_hover = std::sqrt(setup.vehicle.mass_kg * setup.vehicle.gravity_m_s2 /
+                                   (6.0 * setup.vehicle.rotor_force_constant)) * 1.02;  // climbs slowly
+
+  dds::ParticipantOptions o;
+  o.domain_id = kDomain;
+  o.name = "responder";
+  dds::Participant p(o);
+  dds::Writer<msg::RotorCommand> commands(p, "rotor_command");
+  std::mutex m;
+  std::vector<std::uint64_t> imu_stamps;
+  msg::GroundTruth last_truth;
+  dds::Reader<msg::GroundTruth> truth(p, "ground_truth", [&](const msg::GroundTruth& g, const dds::SampleInfo&) {
+    std::lock_guard<std::mutex> lock(m);
+    last_truth = g;
+  });
+  dds::Reader<msg::ImuSample> imu(p, "imu", [&](const msg::ImuSample& s, const dds::SampleInfo&) {
+    {
+      std::lock_guard<std::mutex> lock(m);
+      imu_stamps.push_back(s.header().stamp_ns());
+    }
+    msg::RotorCommand c;
+    c.header().stamp_ns(s.header().stamp_ns());
+    c.rotor_count(6);
+    for (int i = 0; i < 6; ++i) c.speed_rad_s()[static_cast<std::size_t>(i)] = n_hover;
+    commands.publish(c);
+  });
+
+  const runtime::ProcessSpec spec = plant_process(kDomain, "mode: lockstep, duration_s: 0.5");
+  std::atomic<bool> stop{false};
+  runtime::ProcessResult result;
+  std::thread host([&] { result = runtime::run_process(spec, stop); });
+  host.join();
+  EXPECT_EQ(counter(result, "steps"), static_cast<std::uint64_t>(kSteps));
+  EXPECT_EQ(counter(result, "lockstep_timeouts"), 0u);
+
+  // The same run on the core: sample_initial, then kSteps steps of 1 ms with the hover command.
+  sim::Plant plant(sim::make_plant_model(setup.vehicle, sim::rotors_from_geometry(*setup.geometry, setup.vehicle)),
+                   sim::load_sim_file(kSim));
+  sim::StepOutputs out;
+  plant.sample_initial(&out);
+  sim::RotorCommand hover;
+  hover.armed = true;
+  hover.speed_rad_s = sim::RotorVector::Constant(6, n_hover);
+  for (int k = 0; k < kSteps; ++k) plant.step(1'000'000, hover, &out);
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the last ground truth sample in flight
+  std::lock_guard<std::mutex> lock(m);
+  ASSERT_GE(imu_stamps.size(), static_cast<std::size_t>(kSteps));
+  for (std::size_t i = 1; i < imu_stamps.size(); ++i) {
+    ASSERT_EQ(imu_stamps[i] - imu_stamps[i - 1], 1'000'000u) << "IMU sample " << i << " skipped or repeated";
+  }
+  EXPECT_EQ(last_truth.header().stamp_ns(), plant.time_ns());
+  EXPECT_GT(plant.state().body.p_W.z(), 0.0) << "the vehicle took off";
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_EQ(last_truth.p_W()[static_cast<std::size_t>(a)], plant.state().body.p_W[a]) << a;
+    EXPECT_EQ(last_truth.v_W()[static_cast<std::size_t>(a)], plant.state().body.v_W[a]) << a;
+  }
+}
+
+TEST(PlantNode, UnansweredLockstepStepsAreResentThenCountedAsTimeouts) {
+  constexpr int kDomain = 75;
+  dds::ParticipantOptions o;
+  o.domain_id = kDomain;
+  o.name = "silent_listener";
+  dds::Participant p(o);
+  std::atomic<int> imu_count{0};
+  dds::Reader<msg::ImuSample> imu(p, "imu", [&](const msg::ImuSample&, const dds::SampleInfo&) { ++imu_count; });
+  const runtime::ProcessSpec spec = plant_process(
+      kDomain, "mode: lockstep, duration_s: 0.02, lockstep_timeout_s: 0.005, lockstep_retries: 1, discovery_timeout_s: 1");
+  std::atomic<bool> stop{false};
+  const runtime::ProcessResult result = runtime::run_process(spec, stop);
+  EXPECT_EQ(counter(result, "steps"), 20u);
+  EXPECT_EQ(counter(result, "lockstep_timeouts"), 20u);
+  EXPECT_EQ(counter(result, "lockstep_resends"), 20u);
+  EXPECT_EQ(result.components.at(0).health.level, 1);
+}
+// Real time: the plant steps on the wall clock with whatever command it has (none here: disarmed, it
+// stays landed), integrates the measured elapsed time and finishes at the configured simulated time.
+TEST(PlantNode, RealtimeModeRunsOnTheWallClockWithoutAnswers) {
+  const runtime::ProcessSpec spec = plant_process(76, "mode: realtime, duration_s: 0.3, wait_for_readers: 0");
+  std::atomic<bool> stop{false};
+  const runtime::ProcessResult result = runtime::run_process(spec, stop);
+  EXPECT_TRUE(result.components.at(0).health.finished);
+  EXPECT_GE(counter(result, "sim_time_ms"), 300u);
+  EXPECT_GT(counter(result, "steps"), 0u);
+  EXPECT_LE(counter(result, "steps"), 300u);  // stalls integrate more than 1 ms in one step, never less
+  EXPECT_EQ(counter(result, "lockstep_timeouts"), 0u);
+}
+}  // namespace
+}  // namespace mavstack
