@@ -11,7 +11,7 @@ if(MAVSTACK_BUILD_TESTS)
   add_executable(position_control_test
     test/inversion_controller_test.cpp test/inversion_controller_config_test.cpp test/pole_placement_test.cpp)
   target_link_libraries(position_control_test
-    PRIVATE mavstack::position_control mavstack::config GTest::gtest_main)
+    PRIVATE mavstack::position_control mavstack::config mavstack::config_test_support GTest::gtest_main)
   # Where the shipped deploy/control/*.yaml files are.
   target_compile_definitions(position_control_test PRIVATE MAVSTACK_SOURCE_DIR="${MAVSTACK_SOURCE_DIR}")
   gtest_discover_tests(position_control_test)

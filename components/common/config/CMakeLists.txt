@@ -11,3 +11,9 @@ if(MAVSTACK_BUILD_TESTS)
     PRIVATE mavstack::config Eigen3::Eigen GTest::gmock GTest::gtest_main)
   gtest_discover_tests(config_test)
 endif()
+
+# Header-only helpers for config loader tests elsewhere.
+add_library(mavstack_config_test_support INTERFACE)
+add_library(mavstack::config_test_support ALIAS mavstack_config_test_support)
+target_include_directories(mavstack_config_test_support INTERFACE test_support)
+target_link_libraries(mavstack_config_test_support INTERFACE mavstack::config)

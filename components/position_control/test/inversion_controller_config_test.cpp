@@ -4,6 +4,7 @@
 #include <string>
 
 #include "mavstack/config/config_node.hpp"
+#include "mavstack/config/config_test_support.hpp"
 #include "mavstack/position_control/inversion_controller.hpp"
 #include "mavstack/position_control/inversion_controller_config.hpp"
 
@@ -18,16 +19,7 @@ InversionControllerConfig load(const std::string& doc) {
   return load_inversion_controller_config(ConfigNode::load_string(doc, kName));
 }
 
-// The ConfigError of loading `doc`; fails the test if none is thrown.
-ConfigError error_of(const std::string& doc) {
-  try {
-    load(doc);
-  } catch (const ConfigError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "no ConfigError for:\n" << doc;
-  return ConfigError(kName, 0, 0, "", "<none>");
-}
+ConfigError error_of(const std::string& doc) { return config::config_error_of(&load_inversion_controller_config, doc, kName); }
 
 // An empty map keeps every documented default.
 TEST(InversionControllerConfig, EmptyMapKeepsDefaults) {

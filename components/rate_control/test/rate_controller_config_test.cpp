@@ -3,6 +3,7 @@
 #include <string>
 
 #include "mavstack/config/config_node.hpp"
+#include "mavstack/config/config_test_support.hpp"
 #include "mavstack/rate_control/rate_controller.hpp"
 #include "mavstack/rate_control/rate_controller_config.hpp"
 
@@ -17,15 +18,7 @@ RateControllerConfig load(const std::string& doc) {
   return load_rate_controller_config(ConfigNode::load_string(doc, kName));
 }
 
-ConfigError error_of(const std::string& doc) {
-  try {
-    load(doc);
-  } catch (const ConfigError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "no ConfigError for:\n" << doc;
-  return ConfigError(kName, 0, 0, "", "<none>");
-}
+ConfigError error_of(const std::string& doc) { return config::config_error_of(&load_rate_controller_config, doc, kName); }
 
 // The shipped file loads and equals the documented defaults.
 TEST(RateControllerConfig, ShippedFileMatchesDefaults) {
