@@ -30,7 +30,7 @@ add_test(NAME config_error.missing_file
 
 # Every shipped file under deploy/ loads and validates.
 file(GLOB_RECURSE deploy_yaml CONFIGURE_DEPENDS ${MAVSTACK_SOURCE_DIR}/deploy/processes/*.yaml
-     ${MAVSTACK_SOURCE_DIR}/deploy/vehicles/*.yaml)
+     ${MAVSTACK_SOURCE_DIR}/deploy/vehicles/*.yaml ${MAVSTACK_SOURCE_DIR}/deploy/deployments/*.yaml)
 add_test(NAME deploy_files_validate COMMAND ${mav} check ${deploy_yaml})
 
 # The README's main job, briefly: two processes, messages flow (the monitor must see samples).
@@ -81,3 +81,7 @@ target_link_libraries(plant_node_test PRIVATE mavstack::builtin mavstack::runtim
   mavstack::sim mavstack_sim_conversions mavstack::allocation GTest::gtest_main)
 target_compile_definitions(plant_node_test PRIVATE MAVSTACK_SOURCE_DIR="${MAVSTACK_SOURCE_DIR}")
 gtest_discover_tests(plant_node_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
+
+# mav launch: deployment start order, failures named, restart, signals, --host, config errors.
+add_test(NAME mav_launch COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/launch/launch_test.sh ${mav})
+set_tests_properties(mav_launch PROPERTIES TIMEOUT 240)

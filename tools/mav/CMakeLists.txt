@@ -1,5 +1,5 @@
 # `mav`: the command line of the stack (topics, run, check, demo; launch/fly/traj/alloc come with their issues).
-add_executable(mav main.cpp alloc_command.cpp traj_command.cpp)
+add_executable(mav main.cpp launch_command.cpp alloc_command.cpp traj_command.cpp)
 target_link_libraries(mav PRIVATE mavstack::builtin mavstack::runtime mavstack::dds mavstack::config
                                   mavstack::vehicle mavstack::common mavstack::allocation mavstack::trajectory)
 set_target_properties(mav PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

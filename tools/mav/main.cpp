@@ -17,9 +17,11 @@
 #include "mavstack/config/config_node.hpp"
 #include "mavstack/dds/participant.hpp"
 #include "mavstack/dds/topic_catalog.hpp"
+#include "mavstack/runtime/deployment.hpp"
 #include "mavstack/runtime/process.hpp"
 #include "mavstack/vehicle/vehicle_description.hpp"
 #include "alloc_command.hpp"
+#include "launch_command.hpp"
 #include "traj_command.hpp"
 
 namespace {
@@ -40,8 +42,9 @@ int usage(std::FILE* out, int code) {
   std::fprintf(out,
                "usage: mav <command> [args]\n"
                "  topics [--json]                   every topic: DDS name, type, QoS, nominal rate\n"
+               "  launch DEPLOY.yaml [--host H] [--domain N]  start a deployment's processes (restart, order, signals)\n"
                "  run PROCESS.yaml [--domain N] [--profile P]  host the components of a process file (composition)\n"
-               "  check FILE.yaml...                validate process or vehicle files, exit 2 on the first error\n"
+               "  check FILE.yaml...                validate deployment, process or vehicle files, exit 2 on the first error\n"
                "  demo [--domain N] [--profile P]   two processes: a 1 kHz source and a latency monitor\n"
                "  components                        the component types this build knows\n"
                "  alloc VEHICLE.yaml --accel WX WY WZ --thrust T [--failed i,j] [--json]  rotor speeds for one u_i (Eq. 17)\n"
@@ -137,6 +140,8 @@ int cmd_check(const std::vector<std::string>& args) {
       const auto root = mavstack::config::ConfigNode::load_file(file);
       if (root.is_map() && root.has("process")) {
         mavstack::runtime::load_process_spec(root, mavstack::runtime::builtin_registry());
+      } else if (root.is_map() && root.has("deployment")) {
+        mavstack::runtime::load_deployment(root, mavstack::runtime::builtin_registry());
       } else {
         // The vehicle with its geometry (plugin loaded, failed rotors checked), as the allocator and
         // the simulator will take it.
@@ -216,6 +221,10 @@ int main(int argc, char** argv) {
     if (cmd == "demo") return cmd_demo(args);
     if (cmd == "components") return cmd_components();
     if (cmd == "alloc") return mavstack::tools::run_alloc(args);
+    if (cmd == "launch") {
+      install_signal_handlers();
+      return mavstack::tools::run_launch(args, g_stop);
+    }
     if (cmd == "traj") return mavstack::tools::run_traj(args);
     if (cmd == "help" || cmd == "--help" || cmd == "-h") return usage(stdout, 0);
   } catch (const mavstack::config::ConfigError& e) {

@@ -1,0 +1,36 @@
+#pragma once
+// A deployment file: which process files run, on which host, with which restart policy and start order.
+// Every process file it names is loaded and validated (component configs included) before anything starts.
+#include <string>
+#include <vector>
+
+#include "mavstack/runtime/process.hpp"
+
+namespace mavstack::runtime {
+enum class RestartPolicy { kNever, kOnFailure };
+enum class StartOrder {
+  kImmediately,     // started at once
+  kAfterDiscovery,  // started once every immediate process of this host has reported on the status topic
+};
+
+struct DeployedProcess {
+  std::string file;            // process file (absolute or relative to the deployment file, resolved)
+  std::string host{"local"};   // --host NAME starts only the processes of that host
+  RestartPolicy restart{RestartPolicy::kNever};
+  int max_restarts{3};         // on-failure: give up (and stop everything) after this many restarts
+  StartOrder start{StartOrder::kImmediately};
+  ProcessSpec spec;            // the loaded process file
+};
+
+struct Deployment {
+  std::string file;
+  std::string name;
+  int domain_id{-1};                 // -1: default; passed to every process
+  double discovery_timeout_s{20.0};  // wait for the immediate processes' first status at most this long
+  std::vector<DeployedProcess> processes;
+};
+
+/// @throws config::ConfigError naming file, line and key (also for errors inside the process files).
+Deployment load_deployment(const config::ConfigNode& root, const ComponentRegistry& registry);
+Deployment load_deployment_file(const std::string& path, const ComponentRegistry& registry);
+}  // namespace mavstack::runtime

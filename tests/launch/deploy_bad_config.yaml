@@ -1,0 +1,4 @@
+deployment:
+  name: bad
+processes:
+  - file: ../config/bad/nan_rate.yaml
