@@ -20,7 +20,7 @@ void register_builtin_components(ComponentRegistry& registry) {
   registry.add("position_controller", "inversion-based outer loop, Eqs. 8-14 (vehicle_state -> rate_thrust_command)",
                &position_control::load_inversion_controller_config, &position_control::make_position_control_node);
   registry.add("rate_controller", "proportional body-rate loop (imu -> angular_accel_thrust)",
-               &rate_control::load_rate_controller_config, &rate_control::make_rate_control_node);
+               &rate_control::load_rate_control_node_config, &rate_control::make_rate_control_node);
   registry.add("allocator", "control allocation, Eq. 17 (angular_accel_thrust -> rotor_command)",
                &allocation::load_allocation_node_config, &allocation::make_allocation_node);
   registry.add("trajectory_service", "minimum-derivative trajectory planning, Sec. IV (trajectory_request -> trajectory)",

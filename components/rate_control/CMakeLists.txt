@@ -23,7 +23,7 @@ target_link_libraries(mavstack_rate_control_conversions
 add_library(mavstack_rate_control_node node/rate_control_node.cpp)
 add_library(mavstack::rate_control_node ALIAS mavstack_rate_control_node)
 target_link_libraries(mavstack_rate_control_node
-  PUBLIC mavstack::runtime PRIVATE mavstack_rate_control_conversions mavstack::dds)
+  PUBLIC mavstack::runtime mavstack::rate_control PRIVATE mavstack_rate_control_conversions mavstack::dds mavstack::config)
 if(MAVSTACK_BUILD_TESTS)
   add_executable(rate_control_conversions_test test/rate_control_conversions_test.cpp)
   target_link_libraries(rate_control_conversions_test PRIVATE mavstack_rate_control_conversions GTest::gtest_main)

@@ -168,7 +168,7 @@ TEST(ControlNodes, PositionControllerOutputEqualsCoreOnSameInput) {
 TEST(ControlNodes, RateControllerAppliesGainsToBiasCorrectedRates) {
   constexpr int kDomain = 67;
   HostedProcess node("process: {name: rc, domain_id: 67}\n"
-                     "components: [{name: rc, type: rate_controller, config: {k_w: [20, 18, 8]}}]\n");
+                     "components: [{name: rc, type: rate_controller, config: {controller: {k_w: [20, 18, 8]}}}]\n");
   dds::Participant p = participant_on(kDomain);
   Inbox<msg::AngularAccelThrust> outputs;
   dds::Reader<msg::AngularAccelThrust> reader(p, "angular_accel_thrust",
@@ -221,6 +221,52 @@ TEST(ControlNodes, RateControllerAppliesGainsToBiasCorrectedRates) {
   EXPECT_EQ(o.w_dot_cmd_B()[1], 18.0 * (2.0 - (-0.25 - 0.25)));
   EXPECT_EQ(o.w_dot_cmd_B()[2], 8.0 * (-1.0 - (1.0 + 0.5)));
 }
+// Command trigger (lockstep): the output answers the command with the IMU sample of the command's stamp,
+// not with a newer one that arrived meanwhile.
+TEST(ControlNodes, RateControllerCommandTriggerUsesTheAnsweredImuSample) {
+  constexpr int kDomain = 70;
+  HostedProcess node("process: {name: rct, domain_id: 70}\n"
+                     "components: [{name: rc, type: rate_controller, config: {trigger: command}}]\n");
+  dds::Participant p = participant_on(kDomain);
+  Inbox<msg::AngularAccelThrust> outputs;
+  dds::Reader<msg::AngularAccelThrust> reader(p, "angular_accel_thrust",
+                                              [&](const msg::AngularAccelThrust& o, const dds::SampleInfo&) { outputs.put(o); });
+  dds::Writer<msg::ImuSample> imu_writer(p, "imu");
+  dds::Writer<msg::RateThrustCommand> cmd_writer(p, "rate_thrust_command");
+  ASSERT_TRUE(imu_writer.wait_for_matched(1, kTimeoutS));
+  ASSERT_TRUE(cmd_writer.wait_for_matched(1, kTimeoutS));
+  ASSERT_TRUE(reader.wait_for_matched(1, kTimeoutS));
+  const rate_control::RateControllerConfig defaults;
+  msg::ImuSample answered, newer;
+  answered.gyro_B({0.25, 0.0, 0.0});
+  newer.gyro_B({-0.75, 0.0, 0.0});
+  msg::RateThrustCommand c;
+  c.w_cmd_B({1.0, 0.0, 0.0});
+  c.thrust_m_s2(10.0);
+  bool ok = false;
+  for (int i = 0; i < 300 && !ok; ++i) {
+    const std::uint64_t t = 1'000'000'000ull + static_cast<std::uint64_t>(i) * 1'000'000ull;
+    answered.header().stamp_ns(t);
+    newer.header().stamp_ns(t + 500'000ull);
+    imu_writer.publish(answered);
+    imu_writer.publish(newer);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    c.header().stamp_ns(t);
+    const std::size_t before = outputs.items().size();
+    cmd_writer.publish(c);
+    if (!outputs.wait_for(before + 1, 0.05)) continue;
+    for (const auto& o : outputs.items()) {
+      if (o.header().stamp_ns() == t && o.status_flags() == 0u) {
+        EXPECT_EQ(o.w_dot_cmd_B()[0], defaults.k_w.x() * (1.0 - 0.25));
+        EXPECT_EQ(o.thrust_m_s2(), 10.0);
+        ok = true;
+      }
+      EXPECT_NE(o.header().stamp_ns(), t + 500'000ull) << "computed on the unanswered sample";
+    }
+  }
+  EXPECT_TRUE(ok) << "no output answering a command";
+}
+
 // allocator: rotor speeds equal the core's for the same u_i, reproduce u_i through Eq. 18, and a
 // runtime failure set takes rotor 1 out (speed 0) and removes yaw from the attainable axes.
 TEST(ControlNodes, AllocatorAllocatesAndAppliesRuntimeRotorFailure) {

@@ -14,10 +14,11 @@
 namespace mavstack::estimation::test {
 namespace {
 
-constexpr int kRuns = 20;             // Monte-Carlo runs per case
+constexpr int kRuns = 50;             // Monte-Carlo runs per case
 constexpr double kDurationS = 10.0;   // per run (s)
 constexpr double kNeesDof = kCoreDim;
 constexpr double kNisDof = 6.0;
+constexpr double kGateProbability = 0.999;  // EkfConfig::gate_chi2 = chi2(6) at 99.9%
 // Consecutive checks are correlated in time, so each check is an independent 95% test only
 // marginally: demand 80% of the checks inside (the expected fraction is 95%).
 constexpr double kMinFractionInside = 0.8;
@@ -46,9 +47,15 @@ RunOptions monte_carlo_options(Manoeuvre m, int run) {
 
 Consistency monte_carlo(Manoeuvre m) {
   std::map<std::uint64_t, std::vector<double>> nees, nis;  // by stamp, over runs
+  std::uint64_t outliers = 0, gated = 0;
   for (int r = 0; r < kRuns; ++r) {
     const Flight run = fly(monte_carlo_options(m, r));
-    EXPECT_EQ(run.stats.poses_outliers, 0u) << "run " << r;
+    outliers += run.stats.poses_outliers;
+    gated += run.stats.poses_outliers + run.stats.poses_fused;
+    EXPECT_EQ(run.stats.reinitializations, 0u) << "run " << r;
+    for (const Sample& s : run.samples) {  // the manoeuvre itself stays clear of the ground
+      if (s.truth.stamp_ns > 2000 * kMs) ASSERT_GT(s.truth.p_W.z(), 0.3) << "run " << r;
+    }
     for (const Sample& s : run.samples) {
       if (s.nees >= 0.0) nees[s.truth.stamp_ns].push_back(s.nees);
     }
@@ -56,6 +63,12 @@ Consistency monte_carlo(Manoeuvre m) {
       if (s.stamp_ns >= 2000 * kMs) nis[s.stamp_ns].push_back(s.nis);
     }
   }
+  // A consistent filter gates out 1 - 99.9% of good poses: Poisson, mean + 4 sigma + 1.
+  const double expected_outliers = (1.0 - kGateProbability) * static_cast<double>(gated);
+  EXPECT_LE(static_cast<double>(outliers), expected_outliers + 4.0 * std::sqrt(expected_outliers) + 1.0);
+  std::printf("[ stats    ] outliers %llu of %llu gated poses (expected %.1f)\n",
+              static_cast<unsigned long long>(outliers), static_cast<unsigned long long>(gated),
+              expected_outliers);
   // N * ANEES ~ chi2(N * dof) for a consistent filter (Bar-Shalom, Sec. 5.4).
   const auto check = [](const std::map<std::uint64_t, std::vector<double>>& values, double dof,
                         double* mean, double* fraction, int* checks) {

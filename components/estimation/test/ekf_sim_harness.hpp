@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <Eigen/QR>
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -40,7 +41,7 @@ constexpr double kCircleStartS = 3.0;
 constexpr double kCircleRadius = 1.5;   // m
 constexpr double kCircleRate = 2.0;     // rad/s
 constexpr double kCircleRampS = 2.0;    // rate ramps up linearly over this (s)
-constexpr double kYawRate = 1.5;        // rad/s: yaw crosses +-pi about 2.1 s into the circle
+constexpr double kYawRate = 1.0;        // rad/s: yaw crosses +-pi 4.1 s into the circle
 constexpr double kHoverHeight = 1.0;    // m
 
 inline Reference reference(Manoeuvre m, double t) {
@@ -68,8 +69,11 @@ inline Reference reference(Manoeuvre m, double t) {
   r.v_W = Eigen::Vector3d(-R * s, R * c, h * c) * phi_dot;
   r.a_W = Eigen::Vector3d(-R * s, R * c, h * c) * phi_ddot -
           Eigen::Vector3d(R * c, R * s, h * s) * phi_dot * phi_dot;
-  r.yaw = std::remainder(kYawRate * tau, 2.0 * kPi);
-  r.yaw_rate = kYawRate;
+  // Yaw ramps like the phase: a yaw-rate step would saturate the rotors (small drag torque).
+  const double ramp = std::min(tau, kCircleRampS);
+  r.yaw = std::remainder(0.5 * kYawRate * ramp * ramp / kCircleRampS + kYawRate * (tau - ramp),
+                         2.0 * kPi);
+  r.yaw_rate = kYawRate * ramp / kCircleRampS;
   return r;
 }
 

@@ -3,9 +3,11 @@
 namespace mavstack::estimation::test {
 TEST(Debug, Print) {
   RunOptions o;
-  o.duration_s = 4;
+  o.duration_s = 10;
+  o.manoeuvre = Manoeuvre::kCircle;
+  o.sim.seed = 1019;
   const Flight run = fly(o);
-  for (std::size_t i = 0; i < run.samples.size(); i += 100) {
+  for (std::size_t i = 0; i < run.samples.size(); i += 250) {
     const auto& s = run.samples[i];
     std::printf("t %.3f mode %d ptrue %.3f %.3f %.3f pest %.3f %.3f %.3f  v %.3f nees %.1f bw %.4f ba %.3f %.3f %.3f\n",
       s.truth.stamp_ns*1e-9, (int)s.estimate.mode, s.truth.p_W.x(), s.truth.p_W.y(), s.truth.p_W.z(),

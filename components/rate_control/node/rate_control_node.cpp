@@ -1,25 +1,47 @@
 #include "rate_control_node.hpp"
 
+#include <array>
 #include <atomic>
+#include <filesystem>
 #include <mutex>
 
+#include "mavstack/config/config_node.hpp"
 #include "mavstack/dds/endpoint.hpp"
 #include "mavstack/rate_control/rate_controller.hpp"
 #include "rate_control_conversions.hpp"
 
 namespace mavstack::rate_control {
+RateControlNodeConfig load_rate_control_node_config(const config::ConfigNode& node) {
+  node.reject_unknown_keys({"controller", "controller_file", "trigger"});
+  RateControlNodeConfig c;
+  node.check(!(node.has("controller") && node.has("controller_file")), "controller_file",
+             "give either controller or controller_file, not both");
+  if (node.has("controller")) c.controller = load_rate_controller_config(node.child("controller"));
+  if (node.has("controller_file")) {
+    std::string path = node.read_required<std::string>("controller_file");
+    if (std::filesystem::path(path).is_relative()) {
+      path = (std::filesystem::path(node.file()).parent_path() / path).lexically_normal().string();
+    }
+    c.controller = load_rate_controller_config(config::ConfigNode::load_file(path));
+  }
+  std::string trigger = "imu";
+  node.read_optional("trigger", &trigger);
+  node.check(trigger == "imu" || trigger == "command", "trigger", "expected imu or command, got '" + trigger + "'");
+  c.trigger = trigger == "imu" ? RateTrigger::kImu : RateTrigger::kCommand;
+  return c;
+}
+
 namespace {
 class RateControlNode : public runtime::Component {
  public:
-  RateControlNode(const runtime::ComponentContext& ctx, const RateControllerConfig& config)
-      : core_(config),
-        watchdog_(config),
+  RateControlNode(const runtime::ComponentContext& ctx, const RateControlNodeConfig& config)
+      : trigger_(config.trigger),
+        timeout_ns_(static_cast<std::uint64_t>(config.controller.command_timeout_s * 1e9)),
+        core_(config.controller),
+        watchdog_(config.controller),
         output_writer_(ctx.participant, "angular_accel_thrust"),
         command_reader_(ctx.participant, "rate_thrust_command",
-                        [this](const msg::RateThrustCommand& c, const dds::SampleInfo&) {
-                          std::lock_guard<std::mutex> lock(mutex_);
-                          command_ = to_core(c);
-                        }),
+                        [this](const msg::RateThrustCommand& c, const dds::SampleInfo&) { on_command(c); }),
         state_reader_(ctx.participant, "vehicle_state",
                       [this](const msg::VehicleState& s, const dds::SampleInfo&) {
                         std::lock_guard<std::mutex> lock(mutex_);
@@ -38,30 +60,52 @@ class RateControlNode : public runtime::Component {
   }
 
  private:
-  void on_imu(const msg::ImuSample& imu) {
-    StampedRateCommand command;
-    EstimatorTerms terms;
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      command = command_;
-      terms = terms_;
+  void on_command(const msg::RateThrustCommand& c) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    command_ = to_core(c);
+    if (trigger_ != RateTrigger::kCommand) return;
+    for (const msg::ImuSample& imu : recent_imu_) {
+      if (imu.header().stamp_ns() == command_.stamp_ns && imu.header().stamp_ns() > last_output_stamp_) {
+        compute_locked(imu);
+        return;
+      }
     }
+  }
+
+  void on_imu(const msg::ImuSample& imu) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const std::uint64_t stamp = imu.header().stamp_ns();
+    if (trigger_ == RateTrigger::kImu) return compute_locked(imu);
+    recent_imu_[next_imu_++ % recent_imu_.size()] = imu;
+    // The answer came first, or the outer loop is silent: compute now rather than wait for nothing.
+    const bool answered = command_.present && command_.stamp_ns == stamp;
+    const bool stale = !command_.present || command_.stamp_ns + timeout_ns_ < stamp;
+    if (answered || stale) compute_locked(imu);
+  }
+
+  void compute_locked(const msg::ImuSample& imu) {
     const std::uint64_t stamp = imu.header().stamp_ns();
     const CommandSelection selected =
-        terms.present ? watchdog_.select(command, stamp, terms.q_WB) : watchdog_.select(command, stamp);
-    const RateOutput out = core_.update(selected.command, corrected_rates(imu, terms));
+        terms_.present ? watchdog_.select(command_, stamp, terms_.q_WB) : watchdog_.select(command_, stamp);
+    const RateOutput out = core_.update(selected.command, corrected_rates(imu, terms_));
     const bool fallback = selected.fallback() || out.fallback;
     if (fallback) ++fallbacks_;
     msg::AngularAccelThrust m = to_msg(out, imu.header(), fallback);
     output_writer_.publish(m);
+    last_output_stamp_ = stamp;
     ++updates_;
   }
 
+  RateTrigger trigger_;
+  std::uint64_t timeout_ns_;
   RateController core_;
   CommandWatchdog watchdog_;
-  std::mutex mutex_;
-  StampedRateCommand command_;  // guarded by mutex_
-  EstimatorTerms terms_;        // guarded by mutex_
+  std::mutex mutex_;  // guards everything below and the core calls
+  StampedRateCommand command_;
+  EstimatorTerms terms_;
+  std::array<msg::ImuSample, 16> recent_imu_{};  // command trigger: the samples awaiting their answer
+  std::size_t next_imu_{0};
+  std::uint64_t last_output_stamp_{0};
   std::atomic<std::uint64_t> updates_{0}, fallbacks_{0};
   dds::Writer<msg::AngularAccelThrust> output_writer_;
   dds::Reader<msg::RateThrustCommand> command_reader_;  // readers last: destroyed first
@@ -71,7 +115,7 @@ class RateControlNode : public runtime::Component {
 }  // namespace
 
 std::unique_ptr<runtime::Component> make_rate_control_node(const runtime::ComponentContext& context,
-                                                           const RateControllerConfig& config) {
+                                                           const RateControlNodeConfig& config) {
   return std::make_unique<RateControlNode>(context, config);
 }
 }  // namespace mavstack::rate_control

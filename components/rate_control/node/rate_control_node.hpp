@@ -5,13 +5,27 @@
 #include "mavstack/runtime/component.hpp"
 
 namespace mavstack::rate_control {
+/// When the rate loop computes.
+enum class RateTrigger {
+  kImu,      // on every IMU sample, with the latest command (real time: the loop runs at the IMU rate)
+  kCommand,  // on the command answering an IMU sample, with that sample (lockstep: deterministic, the
+             // outer loop's command of step k meets step k's gyro); a stale command falls back on the IMU
+};
+
+/// Config of component "rate_controller": controller (the keys of deploy/control/rate_control.yaml,
+/// inline) or controller_file (path), and trigger (imu | command, default imu).
+struct RateControlNodeConfig {
+  RateControllerConfig controller;
+  RateTrigger trigger{RateTrigger::kImu};
+};
+RateControlNodeConfig load_rate_control_node_config(const config::ConfigNode& node);
+
 /// Component "rate_controller": DDS wrapper around RateController and CommandWatchdog.
 ///   reads:  imu (msg::ImuSample), rate_thrust_command (msg::RateThrustCommand),
 ///           vehicle_state (msg::VehicleState: gyro bias and attitude)
-///   writes: angular_accel_thrust (msg::AngularAccelThrust)
-/// One update per IMU sample, on the imu reader's thread (the only caller of the core), with the latest
-/// command; a stale, missing or non-finite command gives the watchdog's fallback (levelling, hover
-/// thrust), flagged CONTROL_FALLBACK. Config: the keys of deploy/control/rate_control.yaml.
+///   writes: angular_accel_thrust (msg::AngularAccelThrust), stamped with the IMU sample used
+/// A stale, missing or non-finite command gives the watchdog's fallback (levelling, hover thrust),
+/// flagged CONTROL_FALLBACK. The core is called under one mutex (readers run on their own threads).
 std::unique_ptr<runtime::Component> make_rate_control_node(const runtime::ComponentContext& context,
-                                                           const RateControllerConfig& config);
+                                                           const RateControlNodeConfig& config);
 }  // namespace mavstack::rate_control
