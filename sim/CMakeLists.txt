@@ -27,7 +27,7 @@ endif()
 add_library(mavstack_sim_conversions node/plant_conversions.cpp)
 target_include_directories(mavstack_sim_conversions PUBLIC node)
 target_link_libraries(mavstack_sim_conversions PUBLIC mavstack::sim mavstack::allocation mavstack::idl PRIVATE mavstack::common)
-add_library(mavstack_sim_node node/plant_node.cpp)
+add_library(mavstack_sim_node node/plant_node.cpp node/truth_state_node.cpp)
 add_library(mavstack::sim_node ALIAS mavstack_sim_node)
 target_include_directories(mavstack_sim_node PUBLIC node)
 target_link_libraries(mavstack_sim_node

@@ -85,3 +85,11 @@ gtest_discover_tests(plant_node_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120
 # mav launch: deployment start order, failures named, restart, signals, --host, config errors.
 add_test(NAME mav_launch COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/launch/launch_test.sh ${mav})
 set_tests_properties(mav_launch PROPERTIES TIMEOUT 240)
+
+# The control stack flies the paper's experiments on perfect state (lockstep, composed): bounds from the
+# paper's results, tighter since estimation is out of the loop.
+add_test(NAME fly_truth_paper_phases
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/flight/check_fly.py ${mav}
+          ${MAVSTACK_SOURCE_DIR}/deploy/scenarios/truth_hover.yaml 91
+          takeoff=0.01:0.03 hover=0.01:0.02 diagonal=0.02:0.04 square=0.02:0.04 fast=0.03:0.061 land=0.02:0.04)
+set_tests_properties(fly_truth_paper_phases PROPERTIES TIMEOUT 600)

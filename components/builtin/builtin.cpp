@@ -7,6 +7,7 @@
 #include "position_control_node.hpp"
 #include "plant_node.hpp"
 #include "rate_control_node.hpp"
+#include "truth_state_node.hpp"
 #include "mavstack/trajectory/trajectory_request_config.hpp"
 #include "trajectory_service_node.hpp"
 #include "mavstack/runtime/component.hpp"
@@ -27,6 +28,8 @@ void register_builtin_components(ComponentRegistry& registry) {
                &trajectory::load_trajectory_service_config, &trajectory::make_trajectory_service_node);
   registry.add("plant", "multicopter plant simulator, lockstep or real time (rotor_command -> imu, pose, ...)",
                &sim::load_plant_node_config, &sim::make_plant_node);
+  registry.add("truth_state", "simulator ground truth as a perfect vehicle_state (baselines, tests; not an estimator)",
+               &sim::load_truth_state_config, &sim::make_truth_state_node);
 }
 }  // namespace mavstack::runtime
 

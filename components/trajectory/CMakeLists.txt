@@ -60,3 +60,8 @@ target_include_directories(mavstack_trajectory_service_node PUBLIC node)
 target_link_libraries(mavstack_trajectory_service_node
   PUBLIC mavstack::runtime mavstack::trajectory
   PRIVATE mavstack_trajectory_service_conversions mavstack::trajectory_msg mavstack::dds mavstack::common)
+if(MAVSTACK_BUILD_TESTS)
+  add_executable(trajectory_service_conversions_test test/trajectory_service_conversions_test.cpp)
+  target_link_libraries(trajectory_service_conversions_test PRIVATE mavstack_trajectory_service_conversions GTest::gtest_main)
+  gtest_discover_tests(trajectory_service_conversions_test)
+endif()

@@ -21,6 +21,7 @@
 #include "mavstack/runtime/process.hpp"
 #include "mavstack/vehicle/vehicle_description.hpp"
 #include "alloc_command.hpp"
+#include "fly_command.hpp"
 #include "launch_command.hpp"
 #include "traj_command.hpp"
 
@@ -42,6 +43,7 @@ int usage(std::FILE* out, int code) {
   std::fprintf(out,
                "usage: mav <command> [args]\n"
                "  topics [--json]                   every topic: DDS name, type, QoS, nominal rate\n"
+               "  fly SCENARIO.yaml [--deploy D.yaml] [--domain N] [--json]  fly a scenario, print tracking errors\n"
                "  launch DEPLOY.yaml [--host H] [--domain N]  start a deployment's processes (restart, order, signals)\n"
                "  run PROCESS.yaml [--domain N] [--profile P]  host the components of a process file (composition)\n"
                "  check FILE.yaml...                validate deployment, process or vehicle files, exit 2 on the first error\n"
@@ -221,6 +223,10 @@ int main(int argc, char** argv) {
     if (cmd == "demo") return cmd_demo(args);
     if (cmd == "components") return cmd_components();
     if (cmd == "alloc") return mavstack::tools::run_alloc(args);
+    if (cmd == "fly") {
+      install_signal_handlers();
+      return mavstack::tools::run_fly(args, g_stop);
+    }
     if (cmd == "launch") {
       install_signal_handlers();
       return mavstack::tools::run_launch(args, g_stop);

@@ -539,6 +539,10 @@ class Filter final : public PoseImuEkf::Impl {
     if (init_.poses == 0) {
       init_.first_stamp_ns = z.stamp_ns;
       init_.p_min = init_.p_max = z.p_W;
+      // The window starts at the pose's stamp, not at its arrival: buffered samples count too.
+      for (std::size_t i = 0; i < count_; ++i) {
+        if (entry(i).imu.stamp_ns >= z.stamp_ns) add_to_sums(entry(i).imu, 1.0);
+      }
     }
     init_.previous = init_.last;
     init_.last = z;
@@ -551,10 +555,13 @@ class Filter final : public PoseImuEkf::Impl {
 
   void accumulate_init(const ImuInput& u) {
     if (init_.poses == 0 || u.stamp_ns < init_.first_stamp_ns) return;
-    ++init_.imu;
-    init_.sum_w += u.w_B;
-    init_.sum_w2 += u.w_B.cwiseProduct(u.w_B);
-    init_.sum_f += u.f_B;
+    add_to_sums(u, 1.0);
+  }
+  void add_to_sums(const ImuInput& u, double sign) {
+    init_.imu += sign;
+    init_.sum_w += sign * u.w_B;
+    init_.sum_w2 += sign * u.w_B.cwiseProduct(u.w_B);
+    init_.sum_f += sign * u.f_B;
   }
 
   void try_initialize() {
@@ -567,6 +574,8 @@ class Filter final : public PoseImuEkf::Impl {
     }
     const std::size_t k = index_at_or_before(init_.last.stamp_ns);
     const PoseInput& z = init_.last;
+    // Window [first pose stamp, last pose stamp], whatever the poses' latency.
+    for (std::size_t i = k + 1; i < count_; ++i) add_to_sums(entry(i).imu, -1.0);
     const CalibrationConfig& cc = config_.calibration;
     Nominal x;
     const double lambda = kCalibrated ? cc.initial_scale : 1.0;
@@ -580,9 +589,9 @@ class Filter final : public PoseImuEkf::Impl {
     }
     // At rest the mean gyro is the bias (average over the init window), to within
     // sigma_g / sqrt(T) plus the walk over the window.
-    const double n = static_cast<double>(init_.imu);
+    const double n = init_.imu;
     bool stationary = false;
-    if (init_.imu >= 10) {
+    if (n >= 10.0) {
       const Vector3d mean_w = init_.sum_w / n;
       const Vector3d var_w = (init_.sum_w2 / n - mean_w.cwiseProduct(mean_w)).cwiseMax(0.0);
       const double f_err = std::abs((init_.sum_f / n).norm() - config_.gravity_m_s2);
@@ -677,7 +686,7 @@ class Filter final : public PoseImuEkf::Impl {
     std::uint64_t first_stamp_ns{0};
     PoseInput last, previous;
     Vector3d p_min{Vector3d::Zero()}, p_max{Vector3d::Zero()};
-    std::uint64_t imu{0};
+    double imu{0.0};
     Vector3d sum_w{Vector3d::Zero()}, sum_w2{Vector3d::Zero()}, sum_f{Vector3d::Zero()};
   };
 

@@ -53,9 +53,11 @@ Consistency monte_carlo(Manoeuvre m) {
     outliers += run.stats.poses_outliers;
     gated += run.stats.poses_outliers + run.stats.poses_fused;
     EXPECT_EQ(run.stats.reinitializations, 0u) << "run " << r;
-    for (const Sample& s : run.samples) {  // the manoeuvre itself stays clear of the ground
-      if (s.truth.stamp_ns > 2000 * kMs) ASSERT_GT(s.truth.p_W.z(), 0.3) << "run " << r;
+    double min_z = 1e9;  // the manoeuvre itself stays clear of the ground
+    for (const Sample& s : run.samples) {
+      if (s.truth.stamp_ns > 2000 * kMs) min_z = std::min(min_z, s.truth.p_W.z());
     }
+    EXPECT_GT(min_z, 0.3) << "run " << r;
     for (const Sample& s : run.samples) {
       if (s.nees >= 0.0) nees[s.truth.stamp_ns].push_back(s.nees);
     }

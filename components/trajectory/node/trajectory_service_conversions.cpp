@@ -46,6 +46,46 @@ std::variant<TrajectoryRequest, Rejection> to_core(const msg::TrajectoryRequest&
   return r;
 }
 
+msg::TrajectoryRequest to_msg(const TrajectoryRequest& request, std::uint64_t request_id, bool start_from_current,
+                              std::uint64_t stamp_ns) {
+  msg::TrajectoryRequest m;
+  m.header().stamp_ns(stamp_ns);
+  m.header().sample_stamp_ns(stamp_ns);
+  m.request_id(request_id);
+  double yaw = 0.0;
+  for (const WaypointRequest& w : request.waypoints) {
+    msg::Waypoint mw;
+    mw.p_W(to_array<3>(w.position_W));
+    if (w.yaw) yaw = *w.yaw;  // a waypoint without yaw holds the previous one
+    mw.yaw(yaw);
+    std::array<std::array<double, 3>*, 4> values{&mw.v_W(), &mw.a_W(), &mw.j_W(), &mw.s_W()};
+    std::uint32_t fixed = 0;
+    for (int n = 0; n < 4; ++n) {
+      if (const auto& d = w.derivatives_W[static_cast<std::size_t>(n)]) {
+        *values[static_cast<std::size_t>(n)] = to_array<3>(*d);
+        fixed |= 2u << n;
+      }
+    }
+    mw.fixed_derivatives(fixed);
+    m.waypoints().push_back(mw);
+  }
+  switch (request.optimize) {
+    case Objective::kVelocity: m.optimize(msg::OPTIMIZE_VELOCITY); break;
+    case Objective::kAcceleration: m.optimize(msg::OPTIMIZE_ACCELERATION); break;
+    case Objective::kSnap: m.optimize(msg::OPTIMIZE_SNAP); break;
+    default: m.optimize(msg::OPTIMIZE_JERK); break;
+  }
+  m.degree(static_cast<std::uint16_t>(request.degree));
+  const auto limit = [](double v) { return std::isfinite(v) ? v : 0.0; };
+  m.v_max(limit(request.limits.max[0]));
+  m.a_max(limit(request.limits.max[1]));
+  m.j_max(limit(request.limits.max[2]));
+  m.s_max(limit(request.limits.max[3]));
+  for (double t : request.segment_times_s) m.segment_times().push_back(t);
+  m.start_from_current(start_from_current);
+  return m;
+}
+
 msg::TrajectoryReply make_reply(const msg::TrajectoryRequest& request, bool accepted, const std::string& reason,
                                 std::uint64_t trajectory_id, double total_duration_s, std::uint64_t stamp_ns) {
   msg::TrajectoryReply reply;

@@ -21,6 +21,10 @@ struct CurrentReference {
 std::variant<TrajectoryRequest, Rejection> to_core(const msg::TrajectoryRequest& message,
                                                    const std::optional<CurrentReference>& current);
 
+/// The message a ground station sends for `request` (no limit: 0; the degree as given).
+msg::TrajectoryRequest to_msg(const TrajectoryRequest& request, std::uint64_t request_id, bool start_from_current,
+                              std::uint64_t stamp_ns);
+
 msg::TrajectoryReply make_reply(const msg::TrajectoryRequest& request, bool accepted, const std::string& reason,
                                 std::uint64_t trajectory_id, double total_duration_s, std::uint64_t stamp_ns);
 }  // namespace mavstack::trajectory

@@ -1,0 +1,274 @@
+#include "fly_command.hpp"
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "mavstack/common/clock.hpp"
+#include "mavstack/common/eigen_arrays.hpp"
+#include "mavstack/config/config_node.hpp"
+#include "mavstack/dds/endpoint.hpp"
+#include "mavstack/msg/sensors.h"
+#include "mavstack/msg/trajectory.h"
+#include "mavstack/trajectory/trajectory_request_config.hpp"
+#include "trajectory_conversions.hpp"
+#include "trajectory_service_conversions.hpp"
+
+namespace mavstack::tools {
+namespace {
+constexpr int kExitConfig = 2;
+
+struct Phase {
+  std::string name;
+  std::optional<trajectory::TrajectoryRequest> request;  // trajectory phase
+  double duration_s{0.0};                                // hover: hold time; trajectory: settle time after it
+};
+
+struct Scenario {
+  std::string name;
+  std::string deployment;
+  double timeout_s{900.0};
+  std::vector<Phase> phases;
+};
+
+std::string relative_to(const config::ConfigNode& node, const std::string& path) {
+  if (!std::filesystem::path(path).is_relative()) return path;
+  return (std::filesystem::path(node.file()).parent_path() / path).lexically_normal().string();
+}
+
+Scenario load_scenario(const config::ConfigNode& root) {
+  root.reject_unknown_keys({"scenario", "phases"});
+  const config::ConfigNode head = root.child("scenario");
+  head.reject_unknown_keys({"name", "deployment", "timeout_s"});
+  Scenario s;
+  s.name = head.read_required<std::string>("name");
+  s.deployment = relative_to(head, head.read_required<std::string>("deployment"));
+  head.read_optional("timeout_s", &s.timeout_s);
+  head.check(s.timeout_s > 0.0, "timeout_s", "must be > 0");
+  const config::ConfigNode list = root.child("phases");
+  if (!list.is_sequence() || list.size() == 0) list.fail("expected a non-empty list of phases");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const config::ConfigNode p = list.at(i);
+    p.reject_unknown_keys({"name", "trajectory", "hover_s", "settle_s"});
+    Phase ph;
+    ph.name = p.read_required<std::string>("name");
+    p.check(p.has("trajectory") != p.has("hover_s"), "trajectory", "a phase has either trajectory or hover_s");
+    if (p.has("trajectory")) {
+      ph.request = trajectory::load_trajectory_request(
+          config::ConfigNode::load_file(relative_to(p, p.read_required<std::string>("trajectory"))));
+      p.read_optional("settle_s", &ph.duration_s);
+      p.check(ph.duration_s >= 0.0, "settle_s", "must be >= 0");
+    } else {
+      ph.duration_s = p.read_required<double>("hover_s");
+      p.check(ph.duration_s > 0.0, "hover_s", "must be > 0");
+    }
+    s.phases.push_back(std::move(ph));
+  }
+  return s;
+}
+
+struct PhaseStats {
+  std::string name;
+  std::uint64_t samples{0};
+  Eigen::Vector3d sum_sq{Eigen::Vector3d::Zero()};
+  double max_m{0.0};
+  std::uint64_t first_ns{0}, last_ns{0};
+  void add(std::uint64_t stamp, const Eigen::Vector3d& e) {
+    if (samples++ == 0) first_ns = stamp;
+    last_ns = stamp;
+    sum_sq += e.cwiseAbs2();
+    max_m = std::max(max_m, e.norm());
+  }
+  double rms_m() const { return samples ? std::sqrt(sum_sq.sum() / static_cast<double>(samples)) : 0.0; }
+  Eigen::Vector3d rms_axis_m() const {
+    return samples ? Eigen::Vector3d((sum_sq / static_cast<double>(samples)).cwiseSqrt()) : Eigen::Vector3d::Zero();
+  }
+  double duration_s() const { return static_cast<double>(last_ns - first_ns) * 1e-9; }
+};
+
+// Everything the DDS callbacks share with the phase loop.
+struct Flight {
+  std::mutex m;
+  std::condition_variable cv;
+  std::uint64_t truth_ns{0};
+  bool truth_seen{false};
+  std::map<std::uint64_t, msg::TrajectoryReply> replies;
+  std::map<std::uint64_t, trajectory::StampedTrajectory> by_request;  // trajectories by request id
+  std::optional<trajectory::StampedTrajectory> active;
+  PhaseStats* stats{nullptr};
+  Eigen::Vector3d hold_W{Eigen::Vector3d::Zero()};
+  bool have_hold{false};
+};
+
+Eigen::Vector3d reference_at(const Flight& f, std::uint64_t stamp, const Eigen::Vector3d& truth) {
+  if (f.active && stamp >= f.active->start_time_ns) {
+    return f.active->polynomial.sample(static_cast<double>(stamp - f.active->start_time_ns) * 1e-9).p_W;
+  }
+  return f.have_hold ? f.hold_W : truth;
+}
+}  // namespace
+
+int run_fly(const std::vector<std::string>& in, const std::atomic<bool>& stop) {
+  std::vector<std::string> args = in;
+  std::string deploy_override, domain_text;
+  bool json = false;
+  for (std::size_t i = 0; i < args.size();) {
+    if ((args[i] == "--deploy" || args[i] == "--domain") && i + 1 < args.size()) {
+      (args[i] == "--deploy" ? deploy_override : domain_text) = args[i + 1];
+      args.erase(args.begin() + static_cast<long>(i), args.begin() + static_cast<long>(i) + 2);
+    } else if (args[i] == "--json") {
+      json = true;
+      args.erase(args.begin() + static_cast<long>(i));
+    } else {
+      ++i;
+    }
+  }
+  if (args.size() != 1) {
+    std::fprintf(stderr, "usage: mav fly SCENARIO.yaml [--deploy DEPLOY.yaml] [--domain N] [--json]\n");
+    return kExitConfig;
+  }
+  Scenario scenario;
+  try {
+    scenario = load_scenario(config::ConfigNode::load_file(args[0]));
+  } catch (const config::ConfigError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return kExitConfig;
+  }
+  if (!deploy_override.empty()) scenario.deployment = deploy_override;
+  const int domain = domain_text.empty() ? dds::default_domain_id() : std::stoi(domain_text);
+
+  Flight flight;
+  dds::ParticipantOptions o;
+  o.domain_id = domain;
+  o.name = "mav_fly";
+  dds::Participant participant(o);
+  dds::Writer<msg::TrajectoryRequest> requests(participant, "trajectory_request");
+  dds::Reader<msg::TrajectoryReply> replies(participant, "trajectory_reply", [&](const msg::TrajectoryReply& r, const dds::SampleInfo&) {
+    std::lock_guard<std::mutex> lock(flight.m);
+    flight.replies[r.request_id()] = r;
+    flight.cv.notify_all();
+  });
+  dds::Reader<msg::Trajectory> trajectories(participant, "trajectory", [&](const msg::Trajectory& t, const dds::SampleInfo&) {
+    try {
+      auto core = trajectory::to_core(t);
+      std::lock_guard<std::mutex> lock(flight.m);
+      flight.by_request[core.request_id] = core;
+      flight.cv.notify_all();
+    } catch (const std::invalid_argument&) {
+    }
+  });
+  dds::Reader<msg::GroundTruth> truth(participant, "ground_truth", [&](const msg::GroundTruth& g, const dds::SampleInfo&) {
+    std::lock_guard<std::mutex> lock(flight.m);
+    const std::uint64_t stamp = g.header().stamp_ns();
+    const Eigen::Vector3d p = to_eigen(g.p_W());
+    if (flight.stats != nullptr) flight.stats->add(stamp, p - reference_at(flight, stamp, p));
+    flight.truth_ns = std::max(flight.truth_ns, stamp);
+    flight.truth_seen = true;
+    flight.cv.notify_all();
+  });
+
+  const pid_t launcher = fork();
+  if (launcher == 0) {
+    setpgid(0, 0);
+    const std::string d = std::to_string(domain);
+    execl("/proc/self/exe", "mav", "launch", scenario.deployment.c_str(), "--domain", d.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  const auto wall_end = std::chrono::steady_clock::now() + std::chrono::duration<double>(scenario.timeout_s);
+  const auto wait_for = [&](std::unique_lock<std::mutex>& lock, auto predicate, double wall_s) {
+    const auto until = std::min(wall_end, std::chrono::steady_clock::now() + std::chrono::duration<double>(wall_s));
+    while (!predicate()) {
+      if (stop.load() || std::chrono::steady_clock::now() >= until) return false;
+      int st = 0;
+      if (waitpid(launcher, &st, WNOHANG) == launcher) return false;  // the deployment ended under us
+      flight.cv.wait_for(lock, std::chrono::milliseconds(50));
+    }
+    return true;
+  };
+
+  std::vector<PhaseStats> stats(scenario.phases.size());
+  std::string failure;
+  {
+    std::unique_lock<std::mutex> lock(flight.m);
+    if (!wait_for(lock, [&] { return flight.truth_seen; }, 60.0)) failure = "no ground truth from the deployment";
+  }
+  requests.wait_for_matched(1, 20.0);
+  for (std::size_t i = 0; i < scenario.phases.size() && failure.empty(); ++i) {
+    const Phase& phase = scenario.phases[i];
+    stats[i].name = phase.name;
+    std::unique_lock<std::mutex> lock(flight.m);
+    std::uint64_t end_ns = 0;
+    if (phase.request) {
+      const std::uint64_t id = i + 1;
+      msg::TrajectoryRequest r = trajectory::to_msg(*phase.request, id, false, flight.truth_ns);
+      lock.unlock();
+      requests.publish(r);
+      lock.lock();
+      if (!wait_for(lock, [&] { return flight.replies.count(id) != 0 && flight.by_request.count(id) + !flight.replies[id].accepted() > 0; }, 30.0)) {
+        failure = "phase '" + phase.name + "': no reply to its trajectory request";
+        break;
+      }
+      const msg::TrajectoryReply reply = flight.replies[id];
+      if (!reply.accepted()) {
+        failure = "phase '" + phase.name + "': request rejected: " + reply.reason().to_string();
+        break;
+      }
+      flight.active = flight.by_request[id];
+      flight.hold_W = flight.active->polynomial.sample(flight.active->polynomial.duration()).p_W;
+      flight.have_hold = true;
+      end_ns = flight.active->start_time_ns +
+               static_cast<std::uint64_t>((flight.active->polynomial.duration() + phase.duration_s) * 1e9);
+    } else {
+      end_ns = flight.truth_ns + static_cast<std::uint64_t>(phase.duration_s * 1e9);
+    }
+    flight.stats = &stats[i];
+    if (!wait_for(lock, [&] { return flight.truth_ns >= end_ns; }, scenario.timeout_s)) {
+      failure = "phase '" + phase.name + "' did not complete (timeout, signal or deployment ended)";
+    }
+    flight.stats = nullptr;
+    if (!json) {
+      std::fprintf(stderr, "[info] [fly] %-10s rms %.4f m  max %.4f m  (x %.4f, y %.4f, z %.4f)  %.2f s\n", phase.name.c_str(),
+                   stats[i].rms_m(), stats[i].max_m, stats[i].rms_axis_m().x(), stats[i].rms_axis_m().y(),
+                   stats[i].rms_axis_m().z(), stats[i].duration_s());
+    }
+  }
+  kill(launcher, SIGTERM);
+  int status = 0;
+  waitpid(launcher, &status, 0);
+
+  if (json) {
+    std::printf("{\"scenario\": \"%s\", \"completed\": %s, \"phases\": [", scenario.name.c_str(), failure.empty() ? "true" : "false");
+    for (std::size_t i = 0; i < stats.size(); ++i) {
+      const PhaseStats& s = stats[i];
+      const Eigen::Vector3d a = s.rms_axis_m();
+      std::printf("%s{\"name\": \"%s\", \"rms_m\": %.9g, \"max_m\": %.9g, \"rms_axis_m\": [%.9g, %.9g, %.9g], "
+                  "\"duration_s\": %.6g, \"samples\": %llu}",
+                  i ? ", " : "", s.name.c_str(), s.rms_m(), s.max_m, a.x(), a.y(), a.z(), s.duration_s(),
+                  static_cast<unsigned long long>(s.samples));
+    }
+    std::printf("]}\n");
+  } else {
+    std::printf("%-10s %10s %10s %10s %10s %10s %9s\n", "phase", "rms (m)", "max (m)", "rms x", "rms y", "rms z", "time (s)");
+    for (const PhaseStats& s : stats) {
+      const Eigen::Vector3d a = s.rms_axis_m();
+      std::printf("%-10s %10.4f %10.4f %10.4f %10.4f %10.4f %9.2f\n", s.name.c_str(), s.rms_m(), s.max_m, a.x(), a.y(), a.z(),
+                  s.duration_s());
+    }
+  }
+  if (!failure.empty()) {
+    std::fprintf(stderr, "mav fly: %s\n", failure.c_str());
+    return 1;
+  }
+  return 0;
+}
+}  // namespace mavstack::tools
