@@ -93,3 +93,9 @@ add_test(NAME fly_truth_paper_phases
           ${MAVSTACK_SOURCE_DIR}/deploy/scenarios/truth_hover.yaml 91
           takeoff=0.01:0.03 hover=0.01:0.02 diagonal=0.02:0.04 square=0.02:0.04 fast=0.03:0.061 land=0.02:0.04)
 set_tests_properties(fly_truth_paper_phases PROPERTIES TIMEOUT 600)
+add_test(NAME fly_truth_paper_phases_multi_process
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/flight/check_fly.py ${mav}
+          ${MAVSTACK_SOURCE_DIR}/deploy/scenarios/truth_hover.yaml 93
+          --deploy ${MAVSTACK_SOURCE_DIR}/deploy/deployments/sim_truth_multi_process.yaml
+          takeoff=0.01:0.03 hover=0.01:0.02 diagonal=0.02:0.04 square=0.02:0.04 fast=0.03:0.061 land=0.02:0.04)
+set_tests_properties(fly_truth_paper_phases_multi_process PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Runs `mav fly SCENARIO --json` and checks each phase's tracking error against bounds.
 
-check_fly.py MAV SCENARIO DOMAIN PHASE=MAX_RMS_M[:MAX_MAX_M] ...
+check_fly.py MAV SCENARIO DOMAIN [--deploy FILE] PHASE=MAX_RMS_M[:MAX_MAX_M] ...
 Every listed phase must be present with samples covering its duration, and below its bounds."""
 import json
 import subprocess
@@ -10,12 +10,17 @@ import sys
 
 def main():
     mav, scenario, domain = sys.argv[1:4]
+    rest = sys.argv[4:]
+    extra = []
+    if rest and rest[0] == "--deploy":
+        extra = ["--deploy", rest[1]]
+        rest = rest[2:]
     bounds = {}
-    for spec in sys.argv[4:]:
+    for spec in rest:
         name, values = spec.split("=")
         parts = [float(v) for v in values.split(":")]
         bounds[name] = (parts[0], parts[1] if len(parts) > 1 else float("inf"))
-    run = subprocess.run([mav, "fly", scenario, "--json", "--domain", domain], capture_output=True, text=True, timeout=600)
+    run = subprocess.run([mav, "fly", scenario, "--json", "--domain", domain] + extra, capture_output=True, text=True, timeout=600)
     if run.returncode != 0:
         print(run.stderr[-4000:])
         print(f"0 passed, 1 failed: mav fly exited with {run.returncode}")

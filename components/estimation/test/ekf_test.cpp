@@ -236,8 +236,12 @@ TEST(Ekf, DegradedDuringPoseDropoutAndRecovers) {
       grew = grew && s.estimate.variance[kDp] > last_variance;
       last_variance = s.estimate.variance[kDp];
     }
-    if (t > 6001 * kMs) EXPECT_EQ(s.estimate.mode, EstimatorMode::kOk) << t;
-    if (t > 6500 * kMs) EXPECT_LT((s.estimate.p_W - s.truth.p_W).norm(), 3.0 * std::sqrt(3.0) * kPositionSigma);
+    if (t > 6001 * kMs) {
+      EXPECT_EQ(s.estimate.mode, EstimatorMode::kOk) << t;
+    }
+    if (t > 6500 * kMs) {
+      EXPECT_LT((s.estimate.p_W - s.truth.p_W).norm(), 3.0 * std::sqrt(3.0) * kPositionSigma) << t;
+    }
   }
   EXPECT_TRUE(grew);
   EXPECT_GT(last_variance, 10.0 * kPositionSigma * kPositionSigma);

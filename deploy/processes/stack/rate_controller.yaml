@@ -1,0 +1,8 @@
+process:
+  name: rate_controller
+components:
+  - name: rate_controller
+    type: rate_controller
+    config:
+      controller_file: ../../control/rate_control.yaml
+      trigger: command           # lockstep: answer the outer loop's command with the IMU sample of its stamp

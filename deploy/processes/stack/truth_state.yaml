@@ -1,0 +1,4 @@
+process:
+  name: truth_state
+components:
+  - {name: state, type: truth_state}
