@@ -99,3 +99,16 @@ add_test(NAME fly_truth_paper_phases_multi_process
           --deploy ${MAVSTACK_SOURCE_DIR}/deploy/deployments/sim_truth_multi_process.yaml
           takeoff=0.01:0.03 hover=0.01:0.02 diagonal=0.02:0.04 square=0.02:0.04 fast=0.03:0.061 land=0.02:0.04)
 set_tests_properties(fly_truth_paper_phases_multi_process PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+
+# The whole stack with the estimator flies the paper's experiments with the paper's sensing (20 Hz pose,
+# 1 cm): hover RMS < 2.2 cm and max < 6.1 cm (the paper's hover result), z within 3 cm on the diagonal,
+# the fast trajectory's RMS < 7.7 cm (the paper's 3-D figure). Composed and one process per component.
+set(paper_bounds takeoff=0.05:0.1 hover=0.022:0.061 diagonal=0.05:0.1:0.03 square=0.05:0.1 fast=0.077:0.15 land=0.05:0.1)
+add_test(NAME fly_paper_composed
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/flight/check_fly.py ${mav}
+          ${MAVSTACK_SOURCE_DIR}/deploy/scenarios/paper.yaml 96
+          --deploy ${MAVSTACK_SOURCE_DIR}/deploy/deployments/sim_composed.yaml ${paper_bounds})
+add_test(NAME fly_paper_multi_process
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/flight/check_fly.py ${mav}
+          ${MAVSTACK_SOURCE_DIR}/deploy/scenarios/paper.yaml 97 ${paper_bounds})
+set_tests_properties(fly_paper_composed fly_paper_multi_process PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)

@@ -2,6 +2,8 @@
 // dropped by the linker as self-registering static objects can be.
 #include "allocation_node.hpp"
 #include "demo_nodes.hpp"
+#include "estimation_node.hpp"
+#include "mavstack/estimation/ekf_config.hpp"
 #include "mavstack/position_control/inversion_controller_config.hpp"
 #include "mavstack/rate_control/rate_controller_config.hpp"
 #include "position_control_node.hpp"
@@ -18,6 +20,8 @@ void register_builtin_components(ComponentRegistry& registry) {
                &demo::load_demo_source_config, &demo::make_demo_source);
   registry.add("latency_monitor", "rate, losses and latency of any stamped topic",
                &demo::load_latency_monitor_config, &demo::make_latency_monitor);
+  registry.add("estimator", "error-state EKF, IMU + delayed pose, Sec. II-A (imu, pose -> vehicle_state)",
+               &estimation::load_ekf_config, &estimation::make_estimation_node);
   registry.add("position_controller", "inversion-based outer loop, Eqs. 8-14 (vehicle_state -> rate_thrust_command)",
                &position_control::load_inversion_controller_config, &position_control::make_position_control_node);
   registry.add("rate_controller", "proportional body-rate loop (imu -> angular_accel_thrust)",

@@ -19,6 +19,7 @@
 #include "mavstack/config/config_node.hpp"
 #include "mavstack/dds/endpoint.hpp"
 #include "mavstack/msg/sensors.h"
+#include "mavstack/msg/state.h"
 #include "mavstack/msg/trajectory.h"
 #include "mavstack/trajectory/trajectory_request_config.hpp"
 #include "trajectory_conversions.hpp"
@@ -82,12 +83,14 @@ struct PhaseStats {
   std::uint64_t samples{0};
   Eigen::Vector3d sum_sq{Eigen::Vector3d::Zero()};
   double max_m{0.0};
+  Eigen::Vector3d max_axis_m{Eigen::Vector3d::Zero()};
   std::uint64_t first_ns{0}, last_ns{0};
   void add(std::uint64_t stamp, const Eigen::Vector3d& e) {
     if (samples++ == 0) first_ns = stamp;
     last_ns = stamp;
     sum_sq += e.cwiseAbs2();
     max_m = std::max(max_m, e.norm());
+    max_axis_m = max_axis_m.cwiseMax(e.cwiseAbs());
   }
   double rms_m() const { return samples ? std::sqrt(sum_sq.sum() / static_cast<double>(samples)) : 0.0; }
   Eigen::Vector3d rms_axis_m() const {
@@ -102,6 +105,7 @@ struct Flight {
   std::condition_variable cv;
   std::uint64_t truth_ns{0};
   bool truth_seen{false};
+  bool state_ok{false};  // the estimator has initialized: the first phase may start
   std::map<std::uint64_t, msg::TrajectoryReply> replies;
   std::map<std::uint64_t, trajectory::StampedTrajectory> by_request;  // trajectories by request id
   std::optional<trajectory::StampedTrajectory> active;
@@ -177,6 +181,15 @@ int run_fly(const std::vector<std::string>& in, const std::atomic<bool>& stop) {
     flight.cv.notify_all();
   });
 
+  dds::Reader<msg::VehicleState> states(participant, "vehicle_state", [&](const msg::VehicleState& v, const dds::SampleInfo&) {
+    if ((v.status_flags() & msg::STATE_OK) == 0u) return;
+    std::lock_guard<std::mutex> lock(flight.m);
+    if (!flight.state_ok) {
+      flight.state_ok = true;
+      flight.cv.notify_all();
+    }
+  });
+
   const pid_t launcher = fork();
   if (launcher == 0) {
     setpgid(0, 0);
@@ -201,6 +214,9 @@ int run_fly(const std::vector<std::string>& in, const std::atomic<bool>& stop) {
   {
     std::unique_lock<std::mutex> lock(flight.m);
     if (!wait_for(lock, [&] { return flight.truth_seen; }, 60.0)) failure = "no ground truth from the deployment";
+    if (failure.empty() && !wait_for(lock, [&] { return flight.state_ok; }, 60.0)) {
+      failure = "the vehicle state never became ok (estimator not initialized)";
+    }
   }
   requests.wait_for_matched(1, 20.0);
   for (std::size_t i = 0; i < scenario.phases.size() && failure.empty(); ++i) {
@@ -251,10 +267,11 @@ int run_fly(const std::vector<std::string>& in, const std::atomic<bool>& stop) {
     for (std::size_t i = 0; i < stats.size(); ++i) {
       const PhaseStats& s = stats[i];
       const Eigen::Vector3d a = s.rms_axis_m();
+      const Eigen::Vector3d& mx = s.max_axis_m;
       std::printf("%s{\"name\": \"%s\", \"rms_m\": %.9g, \"max_m\": %.9g, \"rms_axis_m\": [%.9g, %.9g, %.9g], "
-                  "\"duration_s\": %.6g, \"samples\": %llu}",
-                  i ? ", " : "", s.name.c_str(), s.rms_m(), s.max_m, a.x(), a.y(), a.z(), s.duration_s(),
-                  static_cast<unsigned long long>(s.samples));
+                  "\"max_axis_m\": [%.9g, %.9g, %.9g], \"duration_s\": %.6g, \"samples\": %llu}",
+                  i ? ", " : "", s.name.c_str(), s.rms_m(), s.max_m, a.x(), a.y(), a.z(), mx.x(), mx.y(), mx.z(),
+                  s.duration_s(), static_cast<unsigned long long>(s.samples));
     }
     std::printf("]}\n");
   } else {

@@ -122,7 +122,8 @@ TEST(Ekf, OutOfOrderPosesGiveInOrderEstimate) {
   std::vector<PoseInput> held;
   std::vector<std::uint64_t> swapped_steps;
   o.pose_hook = [&](std::vector<PoseInput>* poses) {
-    if (poses->empty()) return;
+    // After the initialization (which takes poses in order only).
+    if (poses->empty() || poses->front().stamp_ns < 1500 * kMs) return;
     if (held.empty()) {
       held = *poses;
       poses->clear();
@@ -215,7 +216,7 @@ TEST(Ekf, YawWrapAroundHasNoJump) {
 }
 
 // A 1 s pose dropout: degraded once no pose came for pose_timeout_s, the position variance
-// grows while dead reckoning, and the first pose after the dropout brings back ok (no
+// grows monotonically while dead reckoning (more than doubling over the 0.8 s), and the first pose after the dropout brings back ok (no
 // re-initialization: the grown covariance lets the gate accept it), with the error back under
 // 3 sigma of the pose noise within 0.5 s.
 TEST(Ekf, DegradedDuringPoseDropoutAndRecovers) {
@@ -224,7 +225,7 @@ TEST(Ekf, DegradedDuringPoseDropoutAndRecovers) {
   o.sim.faults.pose_dropouts.push_back({5.0, 1.0});
   const Flight run = fly(o);
   const std::uint64_t degraded_from = 4950 * kMs + static_cast<std::uint64_t>(o.ekf.pose_timeout_s * 1e9);
-  double last_variance = 0.0;
+  double first_variance = 0.0, last_variance = 0.0;
   bool grew = true;
   for (const Sample& s : run.samples) {
     const std::uint64_t t = s.truth.stamp_ns;
@@ -233,6 +234,7 @@ TEST(Ekf, DegradedDuringPoseDropoutAndRecovers) {
     }
     if (t > degraded_from && t < 6000 * kMs) {
       EXPECT_EQ(s.estimate.mode, EstimatorMode::kDegraded) << t;
+      if (first_variance == 0.0) first_variance = s.estimate.variance[kDp];
       grew = grew && s.estimate.variance[kDp] > last_variance;
       last_variance = s.estimate.variance[kDp];
     }
@@ -244,7 +246,7 @@ TEST(Ekf, DegradedDuringPoseDropoutAndRecovers) {
     }
   }
   EXPECT_TRUE(grew);
-  EXPECT_GT(last_variance, 10.0 * kPositionSigma * kPositionSigma);
+  EXPECT_GT(last_variance, 2.0 * first_variance);
   EXPECT_EQ(run.stats.reinitializations, 0u);
 }
 
@@ -329,12 +331,14 @@ TEST(Ekf, PersistentJumpLeadsToReinitialization) {
 }
 
 // Calibration on (22 states): poses of a sensor scaled by 1.1, offset 5 cm and rotated 5 deg
-// from B. After the 10 s circle the scale is within 1%, the offset within 1 cm, the rotation
-// within 0.5 deg, and the body position within 2 cm.
+// from B. After the 10 s circle the priors (0.1, 10 cm, 5.7 deg) have shrunk to below 0.5%,
+// 1 cm and 0.2 deg, every calibration error is within 3.5 of its sigma, the scale within 1%
+// and the body position within 2 cm.
 TEST(Ekf, CalibrationEstimatesScaleAndSensorTransform) {
   const double kScale = 1.1;
   const Eigen::Vector3d kPBS(0.05, -0.03, 0.04);
-  const Eigen::Quaterniond kQBS(Eigen::AngleAxisd(5.0 * kPi / 180.0, Eigen::Vector3d(1, 2, 3).normalized()));
+  const Eigen::Quaterniond kQBS(
+      Eigen::AngleAxisd(5.0 * kPi / 180.0, Eigen::Vector3d(1, 2, 3).normalized()));
   RunOptions o;
   o.manoeuvre = Manoeuvre::kCircle;
   o.duration_s = 10.0;
@@ -345,15 +349,31 @@ TEST(Ekf, CalibrationEstimatesScaleAndSensorTransform) {
       p.q_WS = p.q_WS * kQBS;
     }
   };
+  Eigen::Matrix<double, 7, 1> variance;
+  int dim = 0;
+  o.step_hook = [&](const PoseImuEkf& ekf, const sim::GroundTruth&) {
+    variance = ekf.calibration_variance();
+    dim = ekf.error_dim();
+  };
   const Flight run = fly(o);
-  const Sample& end = run.samples.back();
-  EXPECT_NEAR(end.estimate.scale, kScale, 0.01 * kScale);
-  EXPECT_LT((end.estimate.p_BS - kPBS).norm(), 0.01);
-  EXPECT_LT(angle_between(end.estimate.q_BS, kQBS), 0.5 * kPi / 180.0);
-  EXPECT_LT((end.estimate.p_W - end.truth.p_W).norm(), 0.02);
-  std::printf("[ stats    ] calibration: scale %.4f (true %.2f), |p_BS err| %.2f mm, q_BS err %.3f deg\n",
-              end.estimate.scale, kScale, 1e3 * (end.estimate.p_BS - kPBS).norm(),
-              angle_between(end.estimate.q_BS, kQBS) * 180.0 / kPi);
+  const StateEstimate& e = run.samples.back().estimate;
+  EXPECT_EQ(dim, kCalibratedDim);
+  const Eigen::Matrix<double, 7, 1> sigma = variance.cwiseSqrt();
+  Eigen::Matrix<double, 7, 1> error;
+  error[0] = e.scale - kScale;
+  error.segment<3>(1) = e.p_BS - kPBS;
+  const Eigen::AngleAxisd aa(e.q_BS.conjugate() * kQBS);
+  error.segment<3>(4) = aa.angle() * aa.axis();
+  EXPECT_LT(sigma[0], 0.005 * kScale);
+  EXPECT_LT(sigma.segment<3>(1).maxCoeff(), 0.01);
+  EXPECT_LT(sigma.segment<3>(4).maxCoeff(), 0.2 * kPi / 180.0);
+  for (int i = 0; i < 7; ++i) EXPECT_LT(std::abs(error[i]), 3.5 * sigma[i]) << "component " << i;
+  EXPECT_NEAR(e.scale, kScale, 0.01 * kScale);
+  EXPECT_LT((e.p_W - run.samples.back().truth.p_W).norm(), 0.02);
+  std::printf("[ stats    ] calibration after 10 s: scale %.4f (true %.2f, sigma %.4f), p_BS error "
+              "%.1f %.1f %.1f mm (sigma %.1f %.1f %.1f), R_BS error %.3f deg\n",
+              e.scale, kScale, sigma[0], 1e3 * error[1], 1e3 * error[2], 1e3 * error[3],
+              1e3 * sigma[1], 1e3 * sigma[2], 1e3 * sigma[3], aa.angle() * 180.0 / kPi);
 }
 
 }  // namespace

@@ -1,0 +1,60 @@
+#include "estimation_node.hpp"
+
+#include <atomic>
+#include <mutex>
+
+#include "estimation_conversions.hpp"
+#include "mavstack/dds/endpoint.hpp"
+#include "mavstack/estimation/ekf.hpp"
+
+namespace mavstack::estimation {
+namespace {
+class EstimationNode : public runtime::Component {
+ public:
+  EstimationNode(const runtime::ComponentContext& ctx, const EkfConfig& config)
+      : core_(config),
+        state_writer_(ctx.participant, "vehicle_state"),
+        pose_reader_(ctx.participant, "pose", [this](const msg::PoseMeasurement& p, const dds::SampleInfo&) {
+          std::lock_guard<std::mutex> lock(mutex_);
+          core_.add_pose(to_core(p));
+        }),
+        imu_reader_(ctx.participant, "imu", [this](const msg::ImuSample& imu, const dds::SampleInfo&) {
+          msg::VehicleState out;
+          {
+            std::lock_guard<std::mutex> lock(mutex_);
+            out = to_msg(core_.add_imu(to_core(imu)), imu.header());
+          }
+          state_writer_.publish(out);
+        }) {}
+
+  runtime::ComponentHealth health() const override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const EkfStatistics& s = core_.statistics();
+    runtime::ComponentHealth h;
+    h.counters = {{"imu_samples", s.imu_samples},       {"imu_rejected", s.imu_rejected},
+                  {"poses_fused", s.poses_fused},       {"poses_delayed", s.poses_delayed},
+                  {"poses_outliers", s.poses_outliers}, {"poses_too_old", s.poses_too_old},
+                  {"poses_future", s.poses_future},     {"poses_invalid", s.poses_invalid},
+                  {"reinitializations", s.reinitializations}};
+    const EstimatorMode mode = core_.estimate().mode;
+    if (mode != EstimatorMode::kOk) {
+      h.level = 1;
+      h.message = mode == EstimatorMode::kInitializing ? "initializing" : "degraded: no pose, dead reckoning";
+    }
+    return h;
+  }
+
+ private:
+  mutable std::mutex mutex_;  // guards core_
+  PoseImuEkf core_;
+  dds::Writer<msg::VehicleState> state_writer_;
+  dds::Reader<msg::PoseMeasurement> pose_reader_;  // readers last: destroyed first
+  dds::Reader<msg::ImuSample> imu_reader_;
+};
+}  // namespace
+
+std::unique_ptr<runtime::Component> make_estimation_node(const runtime::ComponentContext& context,
+                                                         const EkfConfig& config) {
+  return std::make_unique<EstimationNode>(context, config);
+}
+}  // namespace mavstack::estimation
