@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The README's two commands:
-#   scripts/setup.sh run    install what is missing, build, run the main job
+#   scripts/setup.sh run    install what is missing, build, fly the paper's experiments in simulation
 #   scripts/setup.sh test   install what is missing, build (warnings are errors), run every test
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -14,7 +14,9 @@ case $mode in
   run)
     cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMAVSTACK_WERROR=OFF
     cmake --build "$build" -j "$jobs"
-    exec "$build/bin/mav" demo
+    # The main job: the paper's experiments flown by the whole stack against the simulator, one process
+    # per component, lockstep; prints per phase the tracking error of ground truth against the reference.
+    exec "$build/bin/mav" fly "$root/deploy/scenarios/paper.yaml"
     ;;
   test)
     cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMAVSTACK_WERROR=ON

@@ -110,7 +110,7 @@ BENCHMARK(BM_UpdateDelayed100ms)->Arg(0)->Arg(1)->ArgName("calibrated");
 // `ekf_bench --fixed-calls N propagate|update|delayed [calibrated]`: after the warm-up, N IMU
 // steps, each followed by nothing, an on-time pose or a pose 100 ms old. For instruction counts
 // under valgrind --tool=callgrind --toggle-collect=<add_imu or add_pose>; the difference between
-// N and 0 calls is N times the cost of one (see docs/benchmarks/estimation.md).
+// N and 0 calls is N times the cost of one (see docs/BENCHMARKS.md, estimator).
 int main(int argc, char** argv) {
   using namespace mavstack::estimation;
   if (argc >= 4 && std::string(argv[1]) == "--fixed-calls") {
