@@ -105,3 +105,10 @@ topics:
     rate_hz: 2
     from: every component
     to: launcher, ground station, recorder
+  reset_request:
+    dds_name: mavstack/reset_request
+    type: mavstack::msg::ResetRequest
+    qos: request
+    rate_hz: 0
+    from: operator, ground station
+    to: estimator

@@ -112,3 +112,8 @@ add_test(NAME fly_paper_multi_process
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/flight/check_fly.py ${mav}
           ${MAVSTACK_SOURCE_DIR}/deploy/scenarios/paper.yaml 97 ${paper_bounds})
 set_tests_properties(fly_paper_composed fly_paper_multi_process PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+
+# The estimator node over DDS: initialization and reset on request.
+add_executable(estimator_node_test estimation/estimator_node_test.cpp)
+target_link_libraries(estimator_node_test PRIVATE mavstack::builtin mavstack::runtime mavstack::dds mavstack::config GTest::gtest_main)
+gtest_discover_tests(estimator_node_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)

@@ -29,7 +29,7 @@ add_library(mavstack_estimation_node node/estimation_node.cpp)
 add_library(mavstack::estimation_node ALIAS mavstack_estimation_node)
 target_include_directories(mavstack_estimation_node PUBLIC node)
 target_link_libraries(mavstack_estimation_node
-  PUBLIC mavstack::runtime mavstack::estimation PRIVATE mavstack_estimation_conversions mavstack::dds)
+  PUBLIC mavstack::runtime mavstack::estimation PRIVATE mavstack_estimation_conversions mavstack::dds mavstack::common)
 if(MAVSTACK_BUILD_TESTS)
   add_executable(estimation_conversions_test test/estimation_conversions_test.cpp)
   target_link_libraries(estimation_conversions_test PRIVATE mavstack_estimation_conversions GTest::gtest_main)

@@ -33,7 +33,8 @@ TypeEntry make_entry(const char* name, const char* family) {
   X(Trajectory, trajectory)                         \
   X(TrajectoryRequest, trajectory)                  \
   X(TrajectoryReply, trajectory)                    \
-  X(ComponentStatus, status)
+  X(ComponentStatus, status)                        \
+  X(ResetRequest, status)
 
 const std::vector<TypeEntry>& type_table() {
 #define MAVSTACK_ENTRY(T, F) make_entry<T, T##PubSubType>("mavstack::msg::" #T, #F),

@@ -68,6 +68,7 @@ template <class V> inline void fields(V& v, StatusCounter& s) { F(name); F(value
 template <class V> inline void fields(V& v, ComponentStatus& s) {
   F(header); F(component_name); F(process_name); F(pid); F(level); F(flags); F(message); F(counters);
 }
+template <class V> inline void fields(V& v, ResetRequest& s) { F(header); F(request_id); F(component_name); }
 #undef F
 
 [[noreturn]] inline void die(const std::string& what) {

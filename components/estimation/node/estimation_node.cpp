@@ -5,15 +5,27 @@
 
 #include "estimation_conversions.hpp"
 #include "mavstack/dds/endpoint.hpp"
+#include "mavstack/common/log.hpp"
 #include "mavstack/estimation/ekf.hpp"
+#include "mavstack/msg/status.h"
 
 namespace mavstack::estimation {
 namespace {
 class EstimationNode : public runtime::Component {
  public:
   EstimationNode(const runtime::ComponentContext& ctx, const EkfConfig& config)
-      : core_(config),
+      : name_(ctx.instance_name),
+        core_(config),
         state_writer_(ctx.participant, "vehicle_state"),
+        reset_reader_(ctx.participant, "reset_request", [this](const msg::ResetRequest& r, const dds::SampleInfo&) {
+          const std::string target = r.component_name().to_string();
+          if (!target.empty() && target != name_) return;
+          {
+            std::lock_guard<std::mutex> lock(mutex_);
+            core_.reset();
+          }
+          log::warn(name_, "reset on request " + std::to_string(r.request_id()) + ": re-initializing from the next poses");
+        }),
         pose_reader_(ctx.participant, "pose", [this](const msg::PoseMeasurement& p, const dds::SampleInfo&) {
           std::lock_guard<std::mutex> lock(mutex_);
           core_.add_pose(to_core(p));
@@ -35,7 +47,7 @@ class EstimationNode : public runtime::Component {
                   {"poses_fused", s.poses_fused},       {"poses_delayed", s.poses_delayed},
                   {"poses_outliers", s.poses_outliers}, {"poses_too_old", s.poses_too_old},
                   {"poses_future", s.poses_future},     {"poses_invalid", s.poses_invalid},
-                  {"reinitializations", s.reinitializations}};
+                  {"reinitializations", s.reinitializations}, {"resets", s.resets}};
     const EstimatorMode mode = core_.estimate().mode;
     if (mode != EstimatorMode::kOk) {
       h.level = 1;
@@ -45,9 +57,11 @@ class EstimationNode : public runtime::Component {
   }
 
  private:
+  std::string name_;
   mutable std::mutex mutex_;  // guards core_
   PoseImuEkf core_;
   dds::Writer<msg::VehicleState> state_writer_;
+  dds::Reader<msg::ResetRequest> reset_reader_;
   dds::Reader<msg::PoseMeasurement> pose_reader_;  // readers last: destroyed first
   dds::Reader<msg::ImuSample> imu_reader_;
 };

@@ -6,7 +6,8 @@
 
 namespace mavstack::estimation {
 /// Component "estimator": DDS wrapper around PoseImuEkf (Sec. II-A).
-///   reads:  imu (msg::ImuSample), pose (msg::PoseMeasurement, stamped with the time it was valid)
+///   reads:  imu (msg::ImuSample), pose (msg::PoseMeasurement, stamped with the time it was valid),
+///           reset_request (msg::ResetRequest: for this instance's name or for all)
 ///   writes: vehicle_state (msg::VehicleState) once per IMU sample, stamped with it
 /// The IMU reader propagates and publishes; the pose reader fuses (delayed poses at their own stamps);
 /// both call the core under one mutex. Config: the keys of deploy/estimation/ekf.yaml.

@@ -1,0 +1,89 @@
+// The estimator node over DDS: initializes from poses at rest, reports ok, and a ResetRequest makes it
+// re-initialize (INITIALIZING, then ok again); a reset for another component name is ignored.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <thread>
+
+#include "mavstack/config/config_node.hpp"
+#include "mavstack/dds/endpoint.hpp"
+#include "mavstack/msg/sensors.h"
+#include "mavstack/msg/state.h"
+#include "mavstack/msg/status.h"
+#include "mavstack/runtime/process.hpp"
+
+namespace mavstack {
+namespace {
+TEST(EstimatorNode, InitializesAndResetsOnRequest) {
+  const std::string yaml = "process: {name: est, domain_id: 77}\ncomponents:\n  - {name: ekf, type: estimator}\n";
+  const runtime::ProcessSpec spec =
+      runtime::load_process_spec(config::ConfigNode::load_string(yaml, "est.yaml"), runtime::builtin_registry());
+  std::atomic<bool> stop{false};
+  std::thread host([&] { runtime::run_process(spec, stop); });
+
+  dds::ParticipantOptions o;
+  o.domain_id = 77;
+  o.name = "sensors";
+  dds::Participant p(o);
+  dds::Writer<msg::ImuSample> imu(p, "imu");
+  dds::Writer<msg::PoseMeasurement> pose(p, "pose");
+  dds::Writer<msg::ResetRequest> reset(p, "reset_request");
+  std::atomic<std::uint32_t> flags{0};
+  std::atomic<int> states{0};
+  dds::Reader<msg::VehicleState> state(p, "vehicle_state", [&](const msg::VehicleState& s, const dds::SampleInfo&) {
+    flags = s.status_flags();
+    ++states;
+  });
+  ASSERT_TRUE(imu.wait_for_matched(1, 15.0));
+  ASSERT_TRUE(pose.wait_for_matched(1, 15.0));
+  ASSERT_TRUE(reset.wait_for_matched(1, 15.0));
+  ASSERT_TRUE(state.wait_for_matched(1, 15.0));
+
+  // At rest at 1 m: gravity on z_B, poses at 20 Hz; simulated time, sent a little faster than real time.
+  std::uint64_t t = 0;
+  const auto feed = [&](double seconds) {
+    for (int k = 0; k < static_cast<int>(seconds * 1000); ++k) {
+      t += 1'000'000;
+      msg::ImuSample s;
+      s.header().stamp_ns(t);
+      s.accel_B({0.0, 0.0, 9.81});
+      imu.publish(s);
+      if (t % 50'000'000 == 0) {
+        msg::PoseMeasurement m;
+        m.header().stamp_ns(t);
+        m.p_W({0.0, 0.0, 1.0});
+        m.q_WB({1.0, 0.0, 0.0, 0.0});
+        pose.publish(m);
+      }
+      if (k % 4 == 0) std::this_thread::sleep_for(std::chrono::microseconds(500));
+    }
+  };
+  feed(1.5);
+  EXPECT_NE(flags.load() & msg::STATE_OK, 0u) << "not initialized after 1.5 s at rest";
+
+  msg::ResetRequest other;
+  other.request_id(1);
+  other.component_name("someone_else");
+  reset.publish(other);
+  feed(0.2);
+  EXPECT_NE(flags.load() & msg::STATE_OK, 0u) << "a reset for another component was taken";
+
+  msg::ResetRequest mine;
+  mine.request_id(2);
+  mine.component_name("ekf");
+  reset.publish(mine);
+  bool reinitializing = false;
+  for (int i = 0; i < 20 && !reinitializing; ++i) {
+    feed(0.01);
+    reinitializing = (flags.load() & msg::STATE_INITIALIZING) != 0u;
+  }
+  EXPECT_TRUE(reinitializing) << "no re-initialization after the reset request";
+  feed(1.5);
+  EXPECT_NE(flags.load() & msg::STATE_OK, 0u) << "not ok again after the reset";
+  EXPECT_GT(states.load(), 1000);
+  stop = true;
+  host.join();
+}
+}  // namespace
+}  // namespace mavstack
