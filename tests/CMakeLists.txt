@@ -117,3 +117,10 @@ set_tests_properties(fly_paper_composed fly_paper_multi_process PROPERTIES TIMEO
 add_executable(estimator_node_test estimation/estimator_node_test.cpp)
 target_link_libraries(estimator_node_test PRIVATE mavstack::builtin mavstack::runtime mavstack::dds mavstack::config GTest::gtest_main)
 gtest_discover_tests(estimator_node_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
+
+# One real-time flight (plant on the wall clock): it must fly; bounds loose for a noisy shared machine.
+add_test(NAME fly_realtime_composed
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/flight/check_fly.py ${mav}
+          ${MAVSTACK_SOURCE_DIR}/deploy/scenarios/realtime_hover.yaml 100
+          takeoff=0.1:0.3 hover=0.1:0.3 diagonal=0.15:0.4 land=0.15:0.4)
+set_tests_properties(fly_realtime_composed PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
