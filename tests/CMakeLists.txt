@@ -20,7 +20,7 @@ config_error_test(nan run nan_rate.yaml "7:16: components[0].config.rate_hz: exp
 config_error_test(wrong_type run wrong_type.yaml "3:14: process.domain_id: expected an integer, got 'seven'")
 config_error_test(missing_key run missing_name.yaml "2:3: process: missing required key 'name'")
 config_error_test(unknown_topic run unknown_topic.yaml
-  "7:14: components[0].config.topic: unknown topic 'imu_raw' (known: imu, pose, rotor_speeds, ground_truth, vehicle_state, rate_thrust_command, angular_accel_thrust, rotor_command, rotor_failures, trajectory, trajectory_request, trajectory_reply, status)")
+  "7:14: components[0].config.topic: unknown topic 'imu_raw' (known: imu, pose, rotor_speeds, ...")
 config_error_test(duplicate_component run duplicate_component.yaml
   "6:11: components[1].name: component name 'a' is used twice")
 config_error_test(syntax_error run syntax_error.yaml "4:1: invalid YAML: end of sequence flow not found")
