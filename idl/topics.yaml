@@ -34,7 +34,7 @@ topics:
   ground_truth:
     dds_name: mavstack/ground_truth
     type: mavstack::msg::GroundTruth
-    qos: control
+    qos: telemetry
     rate_hz: 1000
     from: plant
     to: recorder, scenario runner (evaluation only)

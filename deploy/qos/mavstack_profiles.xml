@@ -117,6 +117,25 @@
     <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
   </data_reader>
 
+  <!-- Telemetry for evaluation and recording (ground truth): best effort, but deep enough that a
+       descheduled reader (scenario runner, recorder) does not have samples overwritten at 1 kHz. -->
+  <data_writer profile_name="telemetry">
+    <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
+    <qos>
+      <reliability><kind>BEST_EFFORT</kind></reliability>
+      <durability><kind>VOLATILE</kind></durability>
+    </qos>
+    <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+  </data_writer>
+  <data_reader profile_name="telemetry">
+    <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
+    <qos>
+      <reliability><kind>BEST_EFFORT</kind></reliability>
+      <durability><kind>VOLATILE</kind></durability>
+    </qos>
+    <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+  </data_reader>
+
   <!-- Latched state (active trajectory, failed rotors): a late joiner gets the last sample. -->
   <data_writer profile_name="latched">
     <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>

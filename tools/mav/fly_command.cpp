@@ -106,19 +106,22 @@ struct Flight {
   std::uint64_t truth_ns{0};
   bool truth_seen{false};
   bool state_ok{false};  // the estimator has initialized: the first phase may start
+  std::uint64_t state_ok_ns{0};
   std::map<std::uint64_t, msg::TrajectoryReply> replies;
   std::map<std::uint64_t, trajectory::StampedTrajectory> by_request;  // trajectories by request id
-  std::optional<trajectory::StampedTrajectory> active;
-  PhaseStats* stats{nullptr};
-  Eigen::Vector3d hold_W{Eigen::Vector3d::Zero()};
-  bool have_hold{false};
+  std::vector<trajectory::StampedTrajectory> flown;  // accepted, in start order
+  // Phase windows [start, end) in simulated time; a ground-truth sample counts for the phase it falls in.
+  std::vector<PhaseStats>* stats{nullptr};
+  std::vector<std::uint64_t> window_start, window_end;
 };
 
+// The reference as the controller flies it: the latest trajectory that has started, held at its end;
+// before the first one, the vehicle where it is (no error counted there anyway).
 Eigen::Vector3d reference_at(const Flight& f, std::uint64_t stamp, const Eigen::Vector3d& truth) {
-  if (f.active && stamp >= f.active->start_time_ns) {
-    return f.active->polynomial.sample(static_cast<double>(stamp - f.active->start_time_ns) * 1e-9).p_W;
+  for (auto it = f.flown.rbegin(); it != f.flown.rend(); ++it) {
+    if (stamp >= it->start_time_ns) return it->polynomial.sample(static_cast<double>(stamp - it->start_time_ns) * 1e-9).p_W;
   }
-  return f.have_hold ? f.hold_W : truth;
+  return truth;
 }
 }  // namespace
 
@@ -175,7 +178,12 @@ int run_fly(const std::vector<std::string>& in, const std::atomic<bool>& stop) {
     std::lock_guard<std::mutex> lock(flight.m);
     const std::uint64_t stamp = g.header().stamp_ns();
     const Eigen::Vector3d p = to_eigen(g.p_W());
-    if (flight.stats != nullptr) flight.stats->add(stamp, p - reference_at(flight, stamp, p));
+    for (std::size_t i = 0; flight.stats != nullptr && i < flight.window_start.size(); ++i) {
+      if (stamp >= flight.window_start[i] && stamp < flight.window_end[i]) {
+        (*flight.stats)[i].add(stamp, p - reference_at(flight, stamp, p));
+        break;
+      }
+    }
     flight.truth_ns = std::max(flight.truth_ns, stamp);
     flight.truth_seen = true;
     flight.cv.notify_all();
@@ -186,6 +194,7 @@ int run_fly(const std::vector<std::string>& in, const std::atomic<bool>& stop) {
     std::lock_guard<std::mutex> lock(flight.m);
     if (!flight.state_ok) {
       flight.state_ok = true;
+      flight.state_ok_ns = v.header().stamp_ns();
       flight.cv.notify_all();
     }
   });
@@ -219,14 +228,35 @@ int run_fly(const std::vector<std::string>& in, const std::atomic<bool>& stop) {
     }
   }
   requests.wait_for_matched(1, 20.0);
+  // Phase boundaries are fixed in simulated time, so that a lockstep flight does not depend on how fast
+  // this process reacts: each request is stamped with its phase's start (the service starts the trajectory
+  // there) and sent once the previous trajectory has finished moving, i.e. during the previous phase's
+  // settle or hover time, before its start.
+  constexpr double kLeadS = 0.5;  // first phase: this long after the estimator reported ok
+  std::uint64_t next_start = 0;
+  std::uint64_t motion_end = 0;   // end of the last trajectory's motion
+  {
+    std::lock_guard<std::mutex> lock(flight.m);
+    next_start = flight.state_ok_ns + static_cast<std::uint64_t>(kLeadS * 1e9);
+    flight.stats = &stats;
+    for (std::size_t i = 0; i < scenario.phases.size(); ++i) stats[i].name = scenario.phases[i].name;
+  }
   for (std::size_t i = 0; i < scenario.phases.size() && failure.empty(); ++i) {
     const Phase& phase = scenario.phases[i];
-    stats[i].name = phase.name;
     std::unique_lock<std::mutex> lock(flight.m);
-    std::uint64_t end_ns = 0;
+    const std::uint64_t start = next_start;
+    std::uint64_t end = 0;
     if (phase.request) {
+      if (!wait_for(lock, [&] { return flight.truth_ns >= motion_end; }, scenario.timeout_s)) {
+        failure = "phase '" + phase.name + "': the previous trajectory did not finish";
+        break;
+      }
+      if (flight.truth_ns >= start) {
+        std::fprintf(stderr, "[warn] [fly] phase '%s' requested late (t = %.3f s > start %.3f s): not deterministic\n",
+                     phase.name.c_str(), static_cast<double>(flight.truth_ns) * 1e-9, static_cast<double>(start) * 1e-9);
+      }
       const std::uint64_t id = i + 1;
-      msg::TrajectoryRequest r = trajectory::to_msg(*phase.request, id, false, flight.truth_ns);
+      msg::TrajectoryRequest r = trajectory::to_msg(*phase.request, id, false, start);
       lock.unlock();
       requests.publish(r);
       lock.lock();
@@ -239,23 +269,30 @@ int run_fly(const std::vector<std::string>& in, const std::atomic<bool>& stop) {
         failure = "phase '" + phase.name + "': request rejected: " + reply.reason().to_string();
         break;
       }
-      flight.active = flight.by_request[id];
-      flight.hold_W = flight.active->polynomial.sample(flight.active->polynomial.duration()).p_W;
-      flight.have_hold = true;
-      end_ns = flight.active->start_time_ns +
-               static_cast<std::uint64_t>((flight.active->polynomial.duration() + phase.duration_s) * 1e9);
+      const trajectory::StampedTrajectory& t = flight.by_request[id];
+      flight.flown.push_back(t);
+      motion_end = t.start_time_ns + static_cast<std::uint64_t>(t.polynomial.duration() * 1e9);
+      end = motion_end + static_cast<std::uint64_t>(phase.duration_s * 1e9);
+      flight.window_start.push_back(t.start_time_ns);
     } else {
-      end_ns = flight.truth_ns + static_cast<std::uint64_t>(phase.duration_s * 1e9);
+      end = start + static_cast<std::uint64_t>(phase.duration_s * 1e9);
+      flight.window_start.push_back(start);
     }
-    flight.stats = &stats[i];
-    if (!wait_for(lock, [&] { return flight.truth_ns >= end_ns; }, scenario.timeout_s)) {
-      failure = "phase '" + phase.name + "' did not complete (timeout, signal or deployment ended)";
+    flight.window_end.push_back(end);
+    next_start = end;
+  }
+  {
+    // The last phase's window must have passed before the deployment stops.
+    std::unique_lock<std::mutex> lock(flight.m);
+    if (failure.empty() && !wait_for(lock, [&] { return flight.truth_ns >= next_start; }, scenario.timeout_s)) {
+      failure = "the flight did not complete (timeout, signal or deployment ended)";
     }
     flight.stats = nullptr;
-    if (!json) {
-      std::fprintf(stderr, "[info] [fly] %-10s rms %.4f m  max %.4f m  (x %.4f, y %.4f, z %.4f)  %.2f s\n", phase.name.c_str(),
-                   stats[i].rms_m(), stats[i].max_m, stats[i].rms_axis_m().x(), stats[i].rms_axis_m().y(),
-                   stats[i].rms_axis_m().z(), stats[i].duration_s());
+  }
+  if (!json) {
+    for (const PhaseStats& st : stats) {
+      std::fprintf(stderr, "[info] [fly] %-10s rms %.4f m  max %.4f m  (x %.4f, y %.4f, z %.4f)  %.2f s\n", st.name.c_str(),
+                   st.rms_m(), st.max_m, st.rms_axis_m().x(), st.rms_axis_m().y(), st.rms_axis_m().z(), st.duration_s());
     }
   }
   kill(launcher, SIGTERM);
