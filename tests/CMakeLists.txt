@@ -124,3 +124,4 @@ add_test(NAME fly_realtime_composed
           ${MAVSTACK_SOURCE_DIR}/deploy/scenarios/realtime_hover.yaml 100
           takeoff=0.1:0.3 hover=0.1:0.3 diagonal=0.15:0.4 land=0.15:0.4)
 set_tests_properties(fly_realtime_composed PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+add_subdirectory(recorder)

@@ -9,6 +9,7 @@
 #include "position_control_node.hpp"
 #include "plant_node.hpp"
 #include "rate_control_node.hpp"
+#include "sysid_node.hpp"
 #include "truth_state_node.hpp"
 #include "mavstack/trajectory/trajectory_request_config.hpp"
 #include "trajectory_service_node.hpp"
@@ -34,6 +35,8 @@ void register_builtin_components(ComponentRegistry& registry) {
                &sim::load_plant_node_config, &sim::make_plant_node);
   registry.add("truth_state", "simulator ground truth as a perfect vehicle_state (baselines, tests; not an estimator)",
                &sim::load_truth_state_config, &sim::make_truth_state_node);
+  registry.add("sysid", "parameter identification, Sec. III-D, Eqs. 18-21 (imu, rotor_speeds -> lumped vehicle file)",
+               &sysid::load_sysid_node_config, &sysid::make_sysid_node);
 }
 }  // namespace mavstack::runtime
 

@@ -15,8 +15,6 @@
         <NetworkInterface address="127.0.0.1"/>
       </Interfaces>
       <AllowMulticast>false</AllowMulticast>
-      <!-- Room for a 1 kHz burst while the recorder thread is descheduled. -->
-      <SocketReceiveBufferSize min="default"/>
     </General>
     <Discovery>
       <ParticipantIndex>auto</ParticipantIndex>

@@ -23,7 +23,9 @@
 #include "alloc_command.hpp"
 #include "fly_command.hpp"
 #include "launch_command.hpp"
+#include "record_command.hpp"
 #include "traj_command.hpp"
+#include "sysid_command.hpp"
 
 namespace {
 constexpr int kExitConfig = 2;
@@ -51,6 +53,8 @@ int usage(std::FILE* out, int code) {
                "  components                        the component types this build knows\n"
                "  alloc VEHICLE.yaml --accel WX WY WZ --thrust T [--failed i,j] [--json]  rotor speeds for one u_i (Eq. 17)\n"
                "  traj plan REQUEST.yaml [--json]   plan a trajectory request (Sec. IV): summary or exact JSON\n"
+               "  sysid --simulate VEHICLE.yaml [--seconds S] [--seed N] [--csv F] [--output F]  identify k (Sec. III-D)\n"
+               "  record FILE.mcap [--domain N] [--topics a,b] [--duration S] [--count N]  record topics to MCAP (Cyclone DDS)\n"
                "Environment: MAVSTACK_DOMAIN_ID, MAVSTACK_QOS_FILE, MAVSTACK_LOG_LEVEL.\n");
   return code;
 }
@@ -232,6 +236,11 @@ int main(int argc, char** argv) {
       return mavstack::tools::run_launch(args, g_stop);
     }
     if (cmd == "traj") return mavstack::tools::run_traj(args);
+    if (cmd == "sysid") return mavstack::tools::run_sysid(args);
+    if (cmd == "record") {
+      install_signal_handlers();
+      return mavstack::tools::run_record(args, g_stop);
+    }
     if (cmd == "help" || cmd == "--help" || cmd == "-h") return usage(stdout, 0);
   } catch (const mavstack::config::ConfigError& e) {
     std::fprintf(stderr, "%s\n", e.what());

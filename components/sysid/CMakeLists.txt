@@ -1,0 +1,45 @@
+# Vehicle parameter estimation (issue 8, Sec. III-D): k = [k_wx k_wy k_wz k_T] of Eq. 18.
+add_library(mavstack_sysid src/thrust_estimator.cpp src/rate_axis_ekf.cpp src/sysid_estimator.cpp
+                           src/sysid_config.cpp)
+add_library(mavstack::sysid ALIAS mavstack_sysid)
+target_include_directories(mavstack_sysid PUBLIC include)
+target_link_libraries(mavstack_sysid PUBLIC Eigen3::Eigen PRIVATE mavstack::config mavstack::vehicle)
+
+# Test/tool-only excitation flight on the plant core (not part of the estimator, not for vehicles).
+add_library(mavstack_sysid_excitation src/excitation.cpp)
+add_library(mavstack::sysid_excitation ALIAS mavstack_sysid_excitation)
+target_include_directories(mavstack_sysid_excitation PUBLIC include)
+target_link_libraries(mavstack_sysid_excitation
+  PUBLIC Eigen3::Eigen mavstack::sim PRIVATE mavstack::config mavstack::vehicle mavstack::allocation)
+
+if(MAVSTACK_BUILD_TESTS)
+  add_executable(sysid_test
+    test/thrust_estimator_test.cpp test/rate_axis_ekf_test.cpp test/sysid_config_test.cpp)
+  target_link_libraries(sysid_test PRIVATE mavstack::sysid mavstack::config mavstack::vehicle GTest::gtest_main)
+  target_compile_definitions(sysid_test PRIVATE MAVSTACK_SOURCE_DIR="${MAVSTACK_SOURCE_DIR}")
+  gtest_discover_tests(sysid_test)
+
+  # Simulated excited flights: identification accuracy and tracking with the identified k.
+  add_executable(sysid_flight_test test/sysid_flight_test.cpp)
+  target_link_libraries(sysid_flight_test PRIVATE mavstack::sysid mavstack::sysid_excitation mavstack::sim
+    mavstack::allocation mavstack::position_control mavstack::rate_control mavstack::trajectory mavstack::config
+    mavstack::vehicle GTest::gtest_main)
+  target_compile_definitions(sysid_flight_test PRIVATE MAVSTACK_SOURCE_DIR="${MAVSTACK_SOURCE_DIR}")
+  gtest_discover_tests(sysid_flight_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300)
+endif()
+
+# DDS node (component "sysid") and its DDS-free conversions.
+add_library(mavstack_sysid_conversions node/sysid_conversions.cpp)
+target_include_directories(mavstack_sysid_conversions PUBLIC node)
+target_link_libraries(mavstack_sysid_conversions PUBLIC mavstack::sysid mavstack::idl)
+add_library(mavstack_sysid_node node/sysid_node.cpp)
+add_library(mavstack::sysid_node ALIAS mavstack_sysid_node)
+target_include_directories(mavstack_sysid_node PUBLIC node)
+target_link_libraries(mavstack_sysid_node
+  PUBLIC mavstack::runtime mavstack::sysid mavstack::allocation
+  PRIVATE mavstack_sysid_conversions mavstack::dds mavstack::common mavstack::config)
+if(MAVSTACK_BUILD_TESTS)
+  add_executable(sysid_conversions_test test/sysid_conversions_test.cpp)
+  target_link_libraries(sysid_conversions_test PRIVATE mavstack_sysid_conversions GTest::gtest_main)
+  gtest_discover_tests(sysid_conversions_test)
+endif()

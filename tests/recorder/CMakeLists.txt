@@ -1,0 +1,10 @@
+# The recorder end to end: `mav record` (Cyclone DDS) records a real-time flight of the stack (Fast DDS);
+# @mcap/core, @foxglove/omgidl-parser and @foxglove/omgidl-serialization (pinned, `npm ci` here once) read
+# the file: complete after SIGINT, readable up to its last chunk after SIGKILL.
+find_program(NODE node)
+find_program(NPM npm)
+# A missing node or npm is passed on as NODE-NOTFOUND/NPM-NOTFOUND: run.sh then fails with a clear message.
+add_test(NAME recorder_end_to_end
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run.sh $<TARGET_FILE:mav> ${NODE} ${NPM} 98)
+# A real-time flight: alone, so that a loaded machine does not make the flight itself fail.
+set_tests_properties(recorder_end_to_end PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)

@@ -1,0 +1,214 @@
+// Checks a `mav record` file with Foxglove's own libraries: @mcap/core reads it (indexed reader through the
+// summary for a cleanly closed file, stream reader otherwise), @foxglove/omgidl-parser parses every
+// channel's schema and @foxglove/omgidl-serialization decodes every message with that schema alone.
+//
+//   node check_mcap.mjs FILE.mcap [--mode indexed|stream|truncated] [--expect a,b] [--catalog FILE]
+//                       [--total N] [--seq topic[:field],...]
+//   --mode indexed    (default) summary, statistics, chunk indexes must be there; messages via the indexes;
+//                     the stream reader must also read the whole file to its end.
+//   --mode truncated  a file cut by kill -9: no summary needed; the stream reader reads up to the cut.
+//   --expect          topic keys (topic "mavstack/<key>") that must have messages
+//   --catalog FILE    `mav topics --json`: one channel per topic of the catalog, schema name = its type
+//   --total N         the recorder's own count of recorded messages: the file must hold exactly these
+//   --seq             topics on which header.seq must strictly increase, per writer; a writer is told apart
+//                     by `field` of the message (e.g. status:pid: one status writer per process), else one writer is assumed
+// Prints one line per check and "N passed, M failed"; exits 1 on any failure.
+import fs from "node:fs";
+import process from "node:process";
+
+import { McapIndexedReader, McapStreamReader } from "@mcap/core";
+import { parseIDL } from "@foxglove/omgidl-parser";
+import { MessageReader } from "@foxglove/omgidl-serialization";
+
+const args = process.argv.slice(2);
+const file = args.shift();
+const opt = { mode: "indexed", expect: [], seq: [], catalog: null };
+while (args.length) {
+  const a = args.shift();
+  if (a === "--mode") opt.mode = args.shift();
+  else if (a === "--expect") opt.expect = args.shift().split(",").filter(Boolean);
+  else if (a === "--seq") opt.seq = args.shift().split(",").filter(Boolean);
+  else if (a === "--catalog") opt.catalog = JSON.parse(fs.readFileSync(args.shift(), "utf8"));
+  else if (a === "--total") opt.total = Number(args.shift());
+  else {
+    console.error(`unknown argument ${a}`);
+    process.exit(2);
+  }
+}
+if (!file || !["indexed", "stream", "truncated"].includes(opt.mode)) {
+  console.error("usage: node check_mcap.mjs FILE.mcap [--mode indexed|stream|truncated] [--expect a,b] [--seq t[:field]] [--catalog topics.json]");
+  process.exit(2);
+}
+
+let passed = 0;
+let failed = 0;
+function check(ok, what, detail = "") {
+  if (ok) passed++;
+  else failed++;
+  console.log(`${ok ? "PASS" : "FAIL"} ${what}${detail ? `: ${detail}` : ""}`);
+  return ok;
+}
+
+const bytes = fs.readFileSync(file);
+const channels = new Map(); // id -> channel
+const schemas = new Map(); // id -> schema
+const messages = []; // {channelId, sequence, logTime, publishTime, data}
+
+// 1. The stream reader: every file, whatever its state. Chunks' CRCs are validated.
+{
+  const reader = new McapStreamReader({ validateCrcs: true });
+  reader.append(bytes);
+  let error = null;
+  let records = 0;
+  try {
+    for (let r; (r = reader.nextRecord()); ) {
+      records++;
+      if (r.type === "Schema") schemas.set(r.id, r);
+      else if (r.type === "Channel") channels.set(r.id, r);
+      else if (r.type === "Message") messages.push(r);
+    }
+  } catch (err) {
+    error = err;
+  }
+  check(error === null, "stream reader reads without error", error ? String(error.message ?? error) : `${records} records`);
+  if (opt.mode === "truncated") {
+    check(!reader.done(), "stream reader: file ends early (no footer), as after kill -9");
+  } else {
+    check(reader.done(), "stream reader reaches the end magic");
+  }
+}
+
+// 2. The indexed reader: summary, statistics, chunk indexes, messages through the message indexes.
+if (opt.mode === "indexed") {
+  const readable = {
+    size: async () => BigInt(bytes.length),
+    read: async (offset, size) => bytes.subarray(Number(offset), Number(offset + size)),
+  };
+  try {
+    const reader = await McapIndexedReader.Initialize({ readable });
+    check(reader.header.profile === "", "header profile is empty", JSON.stringify(reader.header.profile));
+    check(reader.statistics !== undefined, "summary has statistics");
+    check(reader.chunkIndexes.length > 0, "summary has chunk indexes", `${reader.chunkIndexes.length} chunks`);
+    check(reader.chunkIndexes.every((c) => c.compression === ""), "chunks are uncompressed");
+    check(reader.summaryOffsetsByOpcode.size >= 4, "summary offsets for schemas, channels, statistics, chunk indexes",
+      `${reader.summaryOffsetsByOpcode.size} groups`);
+    check(reader.channelsById.size === channels.size, "summary lists the channels of the data section",
+      `${reader.channelsById.size} vs ${channels.size}`);
+    let indexed = 0;
+    for await (const m of reader.readMessages({ validateCrcs: true })) {
+      void m;
+      indexed++;
+    }
+    check(indexed === messages.length, "indexed reader yields every message the stream reader read", `${indexed} vs ${messages.length}`);
+    const stats = reader.statistics;
+    if (stats) {
+      check(stats.messageCount === BigInt(messages.length), "statistics message count", `${stats.messageCount}`);
+      let sameCounts = true;
+      const perChannel = new Map();
+      for (const m of messages) perChannel.set(m.channelId, (perChannel.get(m.channelId) ?? 0n) + 1n);
+      for (const [id, n] of stats.channelMessageCounts) if (perChannel.get(id) !== n) sameCounts = false;
+      check(sameCounts, "statistics per-channel counts match the messages");
+    }
+  } catch (err) {
+    check(false, "indexed reader opens the file", String(err.message ?? err));
+  }
+}
+
+// 3. Channels and schemas.
+const topicsSeen = [...channels.values()].map((c) => c.topic).sort();
+console.log(`channels: ${topicsSeen.join(", ")}`);
+if (opt.catalog) {
+  const want = opt.catalog.map((t) => t.dds_name).sort();
+  check(JSON.stringify(want) === JSON.stringify(topicsSeen), "one channel per topic of the catalog",
+    `${topicsSeen.length} channels, catalog has ${want.length}`);
+  for (const t of opt.catalog) {
+    const ch = [...channels.values()].find((c) => c.topic === t.dds_name);
+    const s = ch && schemas.get(ch.schemaId);
+    if (ch) check(s?.name === t.type, `${t.dds_name}: schema name is the topic type`, s?.name);
+  }
+}
+const readers = new Map(); // channel id -> MessageReader
+for (const ch of channels.values()) {
+  const s = schemas.get(ch.schemaId);
+  let ok = !!s && s.encoding === "omgidl" && ch.messageEncoding === "cdr" && /^[A-Za-z_]\w*(::[A-Za-z_]\w*)+$/.test(s.name);
+  check(ok, `${ch.topic}: schema encoding omgidl, message encoding cdr, '::' type name`,
+    s ? `${s.name} (${s.encoding}), ${ch.messageEncoding}` : "no schema");
+  if (!s) continue;
+  try {
+    readers.set(ch.id, new MessageReader(s.name, parseIDL(new TextDecoder().decode(s.data))));
+  } catch (err) {
+    check(false, `${ch.topic}: schema parses with @foxglove/omgidl-parser`, String(err.message ?? err));
+  }
+}
+
+// 4. Every message decodes with its schema alone.
+const counts = new Map();
+const decodeErrors = new Map();
+const seqState = new Map(); // topic|writer -> last seq
+const seqProblems = new Map();
+const seqRange = new Map(); // topic -> {first, last, n}
+const seqTopics = new Map(opt.seq.map((s) => { const [t, f] = s.split(":"); return [`mavstack/${t}`, f ?? null]; }));
+let badHeader = 0;
+for (const m of messages) {
+  const ch = channels.get(m.channelId);
+  counts.set(ch.topic, (counts.get(ch.topic) ?? 0) + 1);
+  const reader = readers.get(m.channelId);
+  if (!reader) continue;
+  let msg;
+  try {
+    msg = reader.readMessage(m.data);
+  } catch (err) {
+    decodeErrors.set(ch.topic, (decodeErrors.get(ch.topic) ?? 0) + 1);
+    if (decodeErrors.get(ch.topic) === 1) console.log(`  decode error on ${ch.topic}: ${err.message ?? err}`);
+    continue;
+  }
+  if (m.data[0] !== 0 || m.data[1] !== 1) badHeader++;
+  if (ch.topic !== "mavstack/status" && msg.header) {
+    const r = seqRange.get(ch.topic) ?? { first: msg.header.seq, last: msg.header.seq, n: 0 };
+    if (msg.header.seq < r.first) r.first = msg.header.seq;
+    if (msg.header.seq > r.last) r.last = msg.header.seq;
+    r.n++;
+    seqRange.set(ch.topic, r);
+  } // CDR_LE encapsulation as Fast DDS writes it
+  if (seqTopics.has(ch.topic)) {
+    const field = seqTopics.get(ch.topic);
+    const key = `${ch.topic}|${field ? msg[field] : ""}`;
+    const seq = msg.header.seq;
+    const last = seqState.get(key);
+    if (last !== undefined && !(seq > last)) {
+      seqProblems.set(key, (seqProblems.get(key) ?? 0) + 1);
+    }
+    seqState.set(key, seq);
+  }
+}
+// Information, not a check: samples the writers published inside the recorded window (header.seq range)
+// against samples recorded, per single-writer topic.
+for (const [topic, r] of seqRange) {
+  const published = Number(r.last - r.first) + 1;
+  console.log(`info ${topic}: seq ${r.first}..${r.last}: ${published} published in the window, ${r.n} recorded, ` +
+    `loss ${(100 * (1 - r.n / published)).toFixed(3)} %`);
+}
+for (const ch of [...channels.values()].sort((a, b) => a.id - b.id)) {
+  const n = counts.get(ch.topic) ?? 0;
+  const e = decodeErrors.get(ch.topic) ?? 0;
+  check(e === 0, `${ch.topic}: ${n} messages decode with the schema alone`, e ? `${e} decode errors` : "");
+}
+check(badHeader === 0, "every message starts with the CDR_LE encapsulation header 00 01", `${badHeader} without`);
+if (opt.total !== undefined) {
+  check(messages.length === opt.total, "the file holds every message the recorder counted", `${messages.length} vs ${opt.total}`);
+}
+for (const key of opt.expect) {
+  const n = counts.get(`mavstack/${key}`) ?? 0;
+  check(n > 0, `mavstack/${key} has messages`, `${n}`);
+}
+for (const [topic] of seqTopics) {
+  const writers = [...seqState.keys()].filter((k) => k.startsWith(`${topic}|`));
+  const bad = writers.reduce((acc, k) => acc + (seqProblems.get(k) ?? 0), 0);
+  // A topic without messages passes here; --expect is what demands messages.
+  const key = topic.slice("mavstack/".length);
+  check((writers.length > 0 || !opt.expect.includes(key)) && bad === 0, `${topic}: header.seq strictly increasing per writer`,
+    `${writers.length} writers, ${bad} non-increasing`);
+}
+
+console.log(`${passed} passed, ${failed} failed`);
+process.exit(failed === 0 ? 0 : 1);

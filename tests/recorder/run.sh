@@ -1,0 +1,97 @@
+#!/usr/bin/env bash
+# ctest recorder_end_to_end: `mav record` (Cyclone DDS) records a real-time flight of the stack (Fast DDS)
+# and Foxglove's own libraries read the file.
+#   run.sh MAV NODE NPM DOMAIN
+# (a) installs the pinned npm packages with `npm ci` if node_modules lacks them (fails, does not skip,
+#     without the registry), (b) records a short flight and stops the recorder with SIGINT: the file must
+#     be complete (summary, indexes) and every message must decode with its channel's schema alone,
+#     (c) records the flight again and kills the recorder with SIGKILL mid-flight: the file must stay
+#     readable by the stream reader up to its last chunk.
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+mav=${1:?usage: run.sh MAV NODE NPM DOMAIN}
+node=${2:-node}
+npm=${3:-npm}
+domain=${4:-98}
+
+fail() { echo "FAIL recorder_end_to_end: $*" >&2; exit 1; }
+command -v "$node" >/dev/null 2>&1 || fail "node not found ('$node'): install Node.js >= 18 and re-run cmake"
+
+installed_ok() {
+  "$node" -e '
+    const fs = require("fs"), path = require("path");
+    const dir = process.argv[1];
+    const want = JSON.parse(fs.readFileSync(path.join(dir, "package.json"), "utf8")).devDependencies;
+    for (const [name, version] of Object.entries(want)) {
+      const p = path.join(dir, "node_modules", name, "package.json");
+      if (!fs.existsSync(p) || JSON.parse(fs.readFileSync(p, "utf8")).version !== version) process.exit(1);
+    }' "$here"
+}
+if ! installed_ok; then
+  echo "recorder_end_to_end: installing the pinned packages: npm ci in $here"
+  command -v "$npm" >/dev/null 2>&1 || fail "npm not found ('$npm') and $here/node_modules lacks the pinned packages"
+  (cd "$here" && "$npm" ci --no-audit --no-fund) ||
+    fail "'npm ci' failed in $here (no access to the npm registry?). Run it once with network access; node_modules/ is reused afterwards."
+  installed_ok || fail "npm ci did not install the versions pinned in $here/package.json"
+fi
+
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/recorder_e2e.XXXXXX")
+rec_pid=
+cleanup() {
+  [ -n "$rec_pid" ] && kill -9 "$rec_pid" 2>/dev/null || true
+  rm -rf "$tmp"
+}
+trap cleanup EXIT
+"$mav" topics --json > "$tmp/topics.json"
+
+# Starts the recorder in the background and waits until its participant exists.
+start_recorder() {  # FILE LOG
+  "$mav" record "$1" --domain "$domain" > "$2" 2>&1 &
+  rec_pid=$!
+  for _ in $(seq 100); do
+    grep -q "^mav record: recording" "$2" && return 0
+    kill -0 "$rec_pid" 2>/dev/null || { cat "$2"; fail "mav record exited at start"; }
+    sleep 0.1
+  done
+  fail "mav record did not start within 10 s"
+}
+fly() {  # LOG
+  "$mav" fly "$here/short_flight.yaml" --domain "$domain" > "$1" 2>&1 || { tail -20 "$1"; fail "mav fly failed"; }
+}
+
+# trajectory_request/reply are checked when present but not required: they are volatile events sent within
+# about a second of their participants' start, and Cyclone sometimes discovers a Fast DDS endpoint only
+# about 1 s after its participant (a lost first SEDP sample, resent a second later). The latched trajectory
+# reaches the recorder either way. (`mav fly --record` must wait for Recorder::wait_for_writers instead.)
+loop_topics=imu,pose,rotor_speeds,ground_truth,vehicle_state,rate_thrust_command,angular_accel_thrust,rotor_command
+failed=0
+
+echo "== clean stop (SIGINT): complete, indexed file"
+start_recorder "$tmp/clean.mcap" "$tmp/clean.log"
+fly "$tmp/fly1.log"
+sleep 0.5
+kill -INT "$rec_pid"
+rc=0; wait "$rec_pid" || rc=$?
+rec_pid=
+cat "$tmp/clean.log"
+[ "$rc" -eq 0 ] || fail "mav record exited with $rc after SIGINT"
+total=$(sed -n 's/^total \([0-9]*\) messages.*/\1/p' "$tmp/clean.log")
+[ -n "$total" ] || fail "mav record printed no total"
+"$node" "$here/check_mcap.mjs" "$tmp/clean.mcap" --mode indexed --catalog "$tmp/topics.json" --total "$total" \
+  --expect "$loop_topics,trajectory,status" \
+  --seq status:pid,trajectory,trajectory_request,trajectory_reply || failed=1
+
+echo "== kill -9 mid-flight: readable up to the last chunk"
+start_recorder "$tmp/killed.mcap" "$tmp/killed.log"
+fly "$tmp/fly2.log" &
+fly_pid=$!
+sleep 5
+kill -9 "$rec_pid"
+wait "$rec_pid" 2>/dev/null || true
+rec_pid=
+wait "$fly_pid" || fail "mav fly failed during the kill -9 run"
+ls -l "$tmp/killed.mcap"
+"$node" "$here/check_mcap.mjs" "$tmp/killed.mcap" --mode truncated --expect "$loop_topics" || failed=1
+
+[ "$failed" -eq 0 ] || fail "a check failed (see above)"
+echo "recorder_end_to_end: both recordings pass"

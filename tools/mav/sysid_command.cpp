@@ -1,0 +1,135 @@
+#include "sysid_command.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+
+#include "mavstack/allocation/allocation_setup.hpp"
+#include "mavstack/allocation/geometry_registry.hpp"
+#include "mavstack/sim/sim_config.hpp"
+#include "mavstack/sysid/excitation.hpp"
+#include "mavstack/sysid/sysid_config.hpp"
+#include "mavstack/sysid/sysid_estimator.hpp"
+#include "mavstack/vehicle/vehicle_description.hpp"
+
+namespace mavstack::tools {
+namespace {
+
+constexpr int kExitUsage = 2;
+constexpr double kSigmaPerUnit = 0.28867513459481287;  // 1 / sqrt(12), Eq. 19
+const char* const kNames[4] = {"k_wx", "k_wy", "k_wz", "k_T"};
+
+int usage(const std::string& problem) {
+  std::fprintf(stderr,
+               "mav sysid: %s\n"
+               "usage: mav sysid --simulate VEHICLE.yaml [--scenario S.yaml] [--seconds S] [--seed N]\n"
+               "                 [--csv FILE] [--output FILE]\n"
+               "  --simulate  fly the excitation with this (physical-form) vehicle in the plant core\n"
+               "  --scenario  excitation scenario (default deploy/scenarios/excitation.yaml)\n"
+               "  --seconds   flight length (default: the scenario's)\n"
+               "  --seed      plant noise seed (default: the sim file's)\n"
+               "  --csv       write t, k and sigma per trace point\n"
+               "  --output    write the identified lumped vehicle file\n",
+               problem.c_str());
+  return kExitUsage;
+}
+
+bool take(std::vector<std::string>* args, const std::string& name, std::string* value) {
+  for (std::size_t i = 0; i + 1 < args->size(); ++i) {
+    if ((*args)[i] == name) {
+      *value = (*args)[i + 1];
+      args->erase(args->begin() + static_cast<long>(i), args->begin() + static_cast<long>(i) + 2);
+      return true;
+    }
+  }
+  return false;
+}
+}  // namespace
+
+int run_sysid(const std::vector<std::string>& arguments) {
+  std::vector<std::string> args = arguments;
+  std::string vehicle_file, scenario_file = std::string(MAVSTACK_SOURCE_DIR) + "/deploy/scenarios/excitation.yaml";
+  std::string seconds, seed, csv, output;
+  const bool simulate = take(&args, "--simulate", &vehicle_file);
+  take(&args, "--scenario", &scenario_file);
+  take(&args, "--seconds", &seconds);
+  take(&args, "--seed", &seed);
+  take(&args, "--csv", &csv);
+  take(&args, "--output", &output);
+  if (!simulate) {
+    if (args.size() == 1) {
+      // TODO(lead): offline input `mav sysid FILE.mcap` once the recorder's MCAP reader lands (#8):
+      // read imu and rotor_speeds in stamp order into SamplePairer / SysidEstimator::add, exactly
+      // as the --simulate loop below does with the plant's StepOutputs.
+      return usage("reading recordings (" + args[0] + ") is not implemented yet; use --simulate");
+    }
+    return usage("expected --simulate VEHICLE.yaml");
+  }
+  if (!args.empty()) return usage("unexpected argument '" + args[0] + "'");
+
+  sysid::ExcitationScenario scenario = sysid::load_excitation_file(scenario_file);
+  scenario.vehicle_file = vehicle_file;
+  if (!seconds.empty()) {
+    char* end = nullptr;
+    scenario.duration_s = std::strtod(seconds.c_str(), &end);
+    if (*end != '\0' || !(scenario.duration_s > 0.0)) return usage("--seconds: expected a number > 0");
+  }
+  sim::SimConfig config = scenario.sim_file.empty() ? sim::SimConfig{} : sim::load_sim_file(scenario.sim_file);
+  if (!seed.empty()) {
+    char* end = nullptr;
+    config.seed = std::strtoull(seed.c_str(), &end, 10);
+    if (*end != '\0') return usage("--seed: expected an integer");
+  }
+  allocation::GeometryRegistry registry;
+  allocation::register_builtin_geometries(registry);
+  const allocation::AllocationSetup setup = allocation::load_allocation_file(vehicle_file, &registry);
+  if (setup.vehicle.lumped_k) return usage(vehicle_file + ": --simulate needs the physical form (mass, inertia, k_n)");
+  const Eigen::Vector4d truth = vehicle::lumped_parameters(setup.vehicle);
+
+  sysid::SysidEstimator estimator(setup.geometry->allocation_matrix(),
+                                  setup.vehicle.rotor_speed_unit_rad_s * kSigmaPerUnit, sysid::SysidOptions{});
+  sysid::SamplePairer pairer(1000000);
+  const sysid::ExcitationStats stats =
+      sysid::fly_excitation(sysid::plant_model(setup.vehicle, *setup.geometry), config, scenario,
+                            [&](const sim::StepOutputs& out) {
+                              for (const auto& m : out.rotor_speeds) pairer.add_rotor_speeds(m.stamp_ns, m.speed_rad_s);
+                              for (const auto& imu : out.imu) {
+                                if (auto s = pairer.add_imu(imu.stamp_ns, imu.w_B, imu.f_B)) estimator.add(*s);
+                              }
+                            });
+  const sysid::SysidResult result = estimator.result();
+  std::printf("excitation: %.1f s, max |w| [%.2f %.2f %.2f] rad/s, max position error %.2f m, rotors %.0f..%.0f rad/s\n",
+              scenario.duration_s, stats.max_rate_B.x(), stats.max_rate_B.y(), stats.max_rate_B.z(),
+              stats.max_position_error_m, stats.min_rotor_speed_rad_s, stats.max_rotor_speed_rad_s);
+  std::printf("%s", sysid::format_result(result).c_str());
+  for (int i = 0; i < 4; ++i) {
+    const sysid::Estimate& e = result.k[static_cast<std::size_t>(i)];
+    std::printf("%-4s truth %.5e (Eqs. 16-18): error %+.3f %% (%.1f sigma)\n", kNames[i], truth[i],
+                100.0 * (e.value / truth[i] - 1.0), std::abs(e.value - truth[i]) / e.sigma);
+  }
+  std::printf("k_T by plain averaging: ratio of means %+.3f %%, mean of ratios %+.3f %%\n",
+              100.0 * (estimator.thrust_ratio_of_means() / truth[3] - 1.0),
+              100.0 * (estimator.thrust_mean_of_ratios() / truth[3] - 1.0));
+  if (!csv.empty()) {
+    std::ofstream out(csv);
+    out << "# t_s k_wx k_wy k_wz k_T sigma_wx sigma_wy sigma_wz sigma_T truth_wx truth_wy truth_wz truth_T\n";
+    char line[400];
+    for (const sysid::TracePoint& p : estimator.trace()) {
+      std::snprintf(line, sizeof line, "%.3f %.8e %.8e %.8e %.8e %.4e %.4e %.4e %.4e %.8e %.8e %.8e %.8e\n", p.t_s,
+                    p.k[0], p.k[1], p.k[2], p.k[3], p.sigma[0], p.sigma[1], p.sigma[2], p.sigma[3], truth[0], truth[1],
+                    truth[2], truth[3]);
+      out << line;
+    }
+    if (!out) return usage("cannot write " + csv);
+  }
+  if (!output.empty()) {
+    std::ofstream out(output);
+    out << sysid::lumped_vehicle_yaml(setup.vehicle, result, "mav sysid --simulate " + vehicle_file);
+    if (!out) return usage("cannot write " + output);
+    std::printf("identified vehicle written to %s\n", output.c_str());
+  }
+  return 0;
+}
+
+}  // namespace mavstack::tools
