@@ -94,7 +94,7 @@ topics:
   trajectory_reply:
     dds_name: mavstack/trajectory_reply
     type: mavstack::msg::TrajectoryReply
-    qos: request
+    qos: reply
     rate_hz: 0
     from: trajectory service
     to: ground station, scenario runner

@@ -172,6 +172,25 @@
     <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
   </data_reader>
 
+  <!-- Replies: reliable and kept (transient local), so that a reply written before the service's writer
+       has discovered the requester's reader still reaches it once it has; requesters match by request_id. -->
+  <data_writer profile_name="reply">
+    <topic><historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos></topic>
+    <qos>
+      <reliability><kind>RELIABLE</kind></reliability>
+      <durability><kind>TRANSIENT_LOCAL</kind></durability>
+    </qos>
+    <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+  </data_writer>
+  <data_reader profile_name="reply">
+    <topic><historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos></topic>
+    <qos>
+      <reliability><kind>RELIABLE</kind></reliability>
+      <durability><kind>TRANSIENT_LOCAL</kind></durability>
+    </qos>
+    <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+  </data_reader>
+
   <!-- Component status / heartbeat. -->
   <data_writer profile_name="status">
     <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos></topic>

@@ -21,6 +21,14 @@ TEST(EstimatorNode, InitializesAndResetsOnRequest) {
       runtime::load_process_spec(config::ConfigNode::load_string(yaml, "est.yaml"), runtime::builtin_registry());
   std::atomic<bool> stop{false};
   std::thread host([&] { runtime::run_process(spec, stop); });
+  struct Join {  // a failed ASSERT returns early: stop and join the host, never terminate
+    std::atomic<bool>& stop;
+    std::thread& thread;
+    ~Join() {
+      stop = true;
+      if (thread.joinable()) thread.join();
+    }
+  } join{stop, host};
 
   dds::ParticipantOptions o;
   o.domain_id = 77;
@@ -82,8 +90,6 @@ TEST(EstimatorNode, InitializesAndResetsOnRequest) {
   feed(1.5);
   EXPECT_NE(flags.load() & msg::STATE_OK, 0u) << "not ok again after the reset";
   EXPECT_GT(states.load(), 1000);
-  stop = true;
-  host.join();
 }
 }  // namespace
 }  // namespace mavstack

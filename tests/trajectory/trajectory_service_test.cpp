@@ -71,6 +71,14 @@ TEST(TrajectoryService, AcceptsPlansAndRejectsBadRequestsKeepingTheActiveTraject
       runtime::load_process_spec(config::ConfigNode::load_string(yaml, "ts.yaml"), runtime::builtin_registry());
   std::atomic<bool> stop{false};
   std::thread host([&] { runtime::run_process(spec, stop); });
+  struct Join {  // a failed ASSERT returns early: stop and join the host, never terminate
+    std::atomic<bool>& stop;
+    std::thread& thread;
+    ~Join() {
+      stop = true;
+      if (thread.joinable()) thread.join();
+    }
+  } join{stop, host};
 
   dds::ParticipantOptions o;
   o.domain_id = kDomain;
@@ -196,8 +204,6 @@ TEST(TrajectoryService, AcceptsPlansAndRejectsBadRequestsKeepingTheActiveTraject
     }
     EXPECT_EQ(id.load(), 1u);
   }
-  stop = true;
-  host.join();
 }
 }  // namespace
 }  // namespace mavstack
