@@ -11,7 +11,8 @@
 //   --catalog FILE    `mav topics --json`: one channel per topic of the catalog, schema name = its type
 //   --total N         the recorder's own count of recorded messages: the file must hold exactly these
 //   --seq             topics on which header.seq must strictly increase, per writer; a writer is told apart
-//                     by `field` of the message (e.g. status:pid: one status writer per process), else one writer is assumed
+//                     by `field` of the message (e.g. status:pid: one status writer per process), else by
+//                     order: a seq back to 1 is a new writer (the file does not name writers)
 // Prints one line per check and "N passed, M failed"; exits 1 on any failure.
 import fs from "node:fs";
 import process from "node:process";
@@ -147,6 +148,7 @@ const decodeErrors = new Map();
 const seqState = new Map(); // topic|writer -> last seq
 const seqProblems = new Map();
 const seqRange = new Map(); // topic -> {first, last, n}
+const restarts = new Map(); // topic|writer -> writers that took over with seq 1
 const seqTopics = new Map(opt.seq.map((s) => { const [t, f] = s.split(":"); return [`mavstack/${t}`, f ?? null]; }));
 let badHeader = 0;
 for (const m of messages) {
@@ -176,7 +178,9 @@ for (const m of messages) {
     const seq = msg.header.seq;
     const last = seqState.get(key);
     if (last !== undefined && !(seq > last)) {
-      seqProblems.set(key, (seqProblems.get(key) ?? 0) + 1);
+      // seq starts at 1 for every writer: a fall back to 1 is a new writer (a restarted process), not a gap.
+      if (seq === 1n) restarts.set(key, (restarts.get(key) ?? 0) + 1);
+      else seqProblems.set(key, (seqProblems.get(key) ?? 0) + 1);
     }
     seqState.set(key, seq);
   }
@@ -204,10 +208,11 @@ for (const key of opt.expect) {
 for (const [topic] of seqTopics) {
   const writers = [...seqState.keys()].filter((k) => k.startsWith(`${topic}|`));
   const bad = writers.reduce((acc, k) => acc + (seqProblems.get(k) ?? 0), 0);
+  const successors = writers.reduce((acc, k) => acc + (restarts.get(k) ?? 0), 0);
   // A topic without messages passes here; --expect is what demands messages.
   const key = topic.slice("mavstack/".length);
   check((writers.length > 0 || !opt.expect.includes(key)) && bad === 0, `${topic}: header.seq strictly increasing per writer`,
-    `${writers.length} writers, ${bad} non-increasing`);
+    `${writers.length + successors} writers (${successors} restarted at seq 1), ${bad} non-increasing`);
 }
 
 console.log(`${passed} passed, ${failed} failed`);

@@ -79,7 +79,7 @@ total=$(sed -n 's/^total \([0-9]*\) messages.*/\1/p' "$tmp/clean.log")
 [ -n "$total" ] || fail "mav record printed no total"
 "$node" "$here/check_mcap.mjs" "$tmp/clean.mcap" --mode indexed --catalog "$tmp/topics.json" --total "$total" \
   --expect "$loop_topics,trajectory,status" \
-  --seq status:pid,trajectory,trajectory_request,trajectory_reply || failed=1
+  --seq status:pid,trajectory,trajectory_request,trajectory_reply || { failed=1; tail -12 "$tmp/fly1.log"; }
 
 echo "== kill -9 mid-flight: readable up to the last chunk"
 start_recorder "$tmp/killed.mcap" "$tmp/killed.log"
