@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -21,6 +22,7 @@
 #include "mavstack/msg/sensors.h"
 #include "mavstack/msg/state.h"
 #include "mavstack/msg/trajectory.h"
+#include "mavstack/recorder/recorder.hpp"
 #include "mavstack/trajectory/trajectory_request_config.hpp"
 #include "trajectory_conversions.hpp"
 #include "trajectory_service_conversions.hpp"
@@ -127,11 +129,11 @@ Eigen::Vector3d reference_at(const Flight& f, std::uint64_t stamp, const Eigen::
 
 int run_fly(const std::vector<std::string>& in, const std::atomic<bool>& stop) {
   std::vector<std::string> args = in;
-  std::string deploy_override, domain_text;
+  std::string deploy_override, domain_text, record_path;
   bool json = false;
   for (std::size_t i = 0; i < args.size();) {
-    if ((args[i] == "--deploy" || args[i] == "--domain") && i + 1 < args.size()) {
-      (args[i] == "--deploy" ? deploy_override : domain_text) = args[i + 1];
+    if ((args[i] == "--deploy" || args[i] == "--domain" || args[i] == "--record") && i + 1 < args.size()) {
+      (args[i] == "--deploy" ? deploy_override : args[i] == "--domain" ? domain_text : record_path) = args[i + 1];
       args.erase(args.begin() + static_cast<long>(i), args.begin() + static_cast<long>(i) + 2);
     } else if (args[i] == "--json") {
       json = true;
@@ -141,7 +143,7 @@ int run_fly(const std::vector<std::string>& in, const std::atomic<bool>& stop) {
     }
   }
   if (args.size() != 1) {
-    std::fprintf(stderr, "usage: mav fly SCENARIO.yaml [--deploy DEPLOY.yaml] [--domain N] [--json]\n");
+    std::fprintf(stderr, "usage: mav fly SCENARIO.yaml [--deploy DEPLOY.yaml] [--domain N] [--record FILE.mcap] [--json]\n");
     return kExitConfig;
   }
   Scenario scenario;
@@ -199,6 +201,16 @@ int run_fly(const std::vector<std::string>& in, const std::atomic<bool>& stop) {
     }
   });
 
+  // The recorder (Cyclone DDS, an independent implementation) starts before the deployment so that it
+  // sees every writer from its first sample on.
+  std::unique_ptr<recorder::Recorder> rec;
+  if (!record_path.empty()) {
+    recorder::RecorderOptions ro;
+    ro.domain_id = domain;
+    rec = std::make_unique<recorder::Recorder>(record_path, ro);
+    rec->start();
+  }
+
   const pid_t launcher = fork();
   if (launcher == 0) {
     setpgid(0, 0);
@@ -228,6 +240,9 @@ int run_fly(const std::vector<std::string>& in, const std::atomic<bool>& stop) {
     }
   }
   requests.wait_for_matched(1, 20.0);
+  if (rec && !rec->wait_for_writers({"trajectory_request", "trajectory_reply", "ground_truth", "vehicle_state"}, 10.0)) {
+    std::fprintf(stderr, "[warn] [fly] the recorder has not matched every writer yet; the recording may miss samples\n");
+  }
   // Phase boundaries are fixed in simulated time, so that a lockstep flight does not depend on how fast
   // this process reacts: each request is stamped with its phase's start (the service starts the trajectory
   // there) and sent once the previous trajectory has finished moving, i.e. during the previous phase's
@@ -237,7 +252,8 @@ int run_fly(const std::vector<std::string>& in, const std::atomic<bool>& stop) {
   std::uint64_t motion_end = 0;   // end of the last trajectory's motion
   {
     std::lock_guard<std::mutex> lock(flight.m);
-    next_start = flight.state_ok_ns + static_cast<std::uint64_t>(kLeadS * 1e9);
+    // After the waits above the simulation may be past the estimator's first ok state.
+    next_start = std::max(flight.state_ok_ns, flight.truth_ns) + static_cast<std::uint64_t>(kLeadS * 1e9);
     flight.stats = &stats;
     for (std::size_t i = 0; i < scenario.phases.size(); ++i) stats[i].name = scenario.phases[i].name;
   }
@@ -294,6 +310,14 @@ int run_fly(const std::vector<std::string>& in, const std::atomic<bool>& stop) {
       std::fprintf(stderr, "[info] [fly] %-10s rms %.4f m  max %.4f m  (x %.4f, y %.4f, z %.4f)  %.2f s\n", st.name.c_str(),
                    st.rms_m(), st.max_m, st.rms_axis_m().x(), st.rms_axis_m().y(), st.rms_axis_m().z(), st.duration_s());
     }
+  }
+  if (rec) {
+    rec->stop();
+    std::uint64_t total = 0;
+    for (const auto& c : rec->counts()) total += c.messages;
+    std::fprintf(stderr, "[info] [fly] recorded %llu messages on %zu topics to %s (%llu bytes)\n",
+                 static_cast<unsigned long long>(total), rec->counts().size(), record_path.c_str(),
+                 static_cast<unsigned long long>(rec->file_size()));
   }
   kill(launcher, SIGTERM);
   int status = 0;

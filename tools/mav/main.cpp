@@ -45,7 +45,7 @@ int usage(std::FILE* out, int code) {
   std::fprintf(out,
                "usage: mav <command> [args]\n"
                "  topics [--json]                   every topic: DDS name, type, QoS, nominal rate\n"
-               "  fly SCENARIO.yaml [--deploy D.yaml] [--domain N] [--json]  fly a scenario, print tracking errors\n"
+               "  fly SCENARIO.yaml [--deploy D.yaml] [--domain N] [--record F.mcap] [--json]  fly a scenario, print tracking errors\n"
                "  launch DEPLOY.yaml [--host H] [--domain N]  start a deployment's processes (restart, order, signals)\n"
                "  run PROCESS.yaml [--domain N] [--profile P]  host the components of a process file (composition)\n"
                "  check FILE.yaml...                validate deployment, process or vehicle files, exit 2 on the first error\n"
