@@ -17,22 +17,15 @@
 #include "plant_conversions.hpp"
 
 namespace mavstack::sim {
-namespace {
-std::string relative_to(const config::ConfigNode& node, const std::string& path) {
-  if (!std::filesystem::path(path).is_relative()) return path;
-  return (std::filesystem::path(node.file()).parent_path() / path).lexically_normal().string();
-}
-}  // namespace
-
 PlantNodeConfig load_plant_node_config(const config::ConfigNode& node) {
   node.reject_unknown_keys({"vehicle", "sim", "sim_file", "mode", "lockstep_timeout_s", "lockstep_retries",
                             "duration_s", "wait_for_readers", "discovery_timeout_s"});
   PlantNodeConfig c;
-  c.vehicle_file = relative_to(node, node.read_required<std::string>("vehicle"));
+  c.vehicle_file = node.resolve_path(node.read_required<std::string>("vehicle"));
   c.setup = allocation::load_allocation_file(c.vehicle_file, &allocation::process_geometry_registry());
   node.check(!(node.has("sim") && node.has("sim_file")), "sim_file", "give either sim or sim_file, not both");
   if (node.has("sim")) c.sim = load_sim_config(node.child("sim"));
-  if (node.has("sim_file")) c.sim = load_sim_file(relative_to(node, node.read_required<std::string>("sim_file")));
+  if (node.has("sim_file")) c.sim = load_sim_file(node.resolve_path(node.read_required<std::string>("sim_file")));
   std::string mode = "lockstep";
   node.read_optional("mode", &mode);
   node.check(mode == "lockstep" || mode == "realtime", "mode", "expected lockstep or realtime, got '" + mode + "'");

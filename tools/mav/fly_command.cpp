@@ -44,18 +44,13 @@ struct Scenario {
   std::vector<Phase> phases;
 };
 
-std::string relative_to(const config::ConfigNode& node, const std::string& path) {
-  if (!std::filesystem::path(path).is_relative()) return path;
-  return (std::filesystem::path(node.file()).parent_path() / path).lexically_normal().string();
-}
-
 Scenario load_scenario(const config::ConfigNode& root) {
   root.reject_unknown_keys({"scenario", "phases"});
   const config::ConfigNode head = root.child("scenario");
   head.reject_unknown_keys({"name", "deployment", "timeout_s"});
   Scenario s;
   s.name = head.read_required<std::string>("name");
-  s.deployment = relative_to(head, head.read_required<std::string>("deployment"));
+  s.deployment = head.resolve_path(head.read_required<std::string>("deployment"));
   head.read_optional("timeout_s", &s.timeout_s);
   head.check(s.timeout_s > 0.0, "timeout_s", "must be > 0");
   const config::ConfigNode list = root.child("phases");
@@ -68,7 +63,7 @@ Scenario load_scenario(const config::ConfigNode& root) {
     p.check(p.has("trajectory") != p.has("hover_s"), "trajectory", "a phase has either trajectory or hover_s");
     if (p.has("trajectory")) {
       ph.request = trajectory::load_trajectory_request(
-          config::ConfigNode::load_file(relative_to(p, p.read_required<std::string>("trajectory"))));
+          config::ConfigNode::load_file(p.resolve_path(p.read_required<std::string>("trajectory"))));
       p.read_optional("settle_s", &ph.duration_s);
       p.check(ph.duration_s >= 0.0, "settle_s", "must be >= 0");
     } else {

@@ -15,10 +15,7 @@ namespace mavstack::allocation {
 AllocationNodeConfig load_allocation_node_config(const config::ConfigNode& node) {
   node.reject_unknown_keys({"vehicle"});
   AllocationNodeConfig c;
-  c.vehicle_file = node.read_required<std::string>("vehicle");
-  if (std::filesystem::path(c.vehicle_file).is_relative()) {
-    c.vehicle_file = (std::filesystem::path(node.file()).parent_path() / c.vehicle_file).lexically_normal().string();
-  }
+  c.vehicle_file = node.resolve_path(node.read_required<std::string>("vehicle"));
   c.setup = load_allocation_file(c.vehicle_file, &process_geometry_registry());
   return c;
 }

@@ -18,10 +18,7 @@ RateControlNodeConfig load_rate_control_node_config(const config::ConfigNode& no
              "give either controller or controller_file, not both");
   if (node.has("controller")) c.controller = load_rate_controller_config(node.child("controller"));
   if (node.has("controller_file")) {
-    std::string path = node.read_required<std::string>("controller_file");
-    if (std::filesystem::path(path).is_relative()) {
-      path = (std::filesystem::path(node.file()).parent_path() / path).lexically_normal().string();
-    }
+    const std::string path = node.resolve_path(node.read_required<std::string>("controller_file"));
     c.controller = load_rate_controller_config(config::ConfigNode::load_file(path));
   }
   std::string trigger = "imu";

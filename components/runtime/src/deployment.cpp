@@ -25,9 +25,7 @@ Deployment load_deployment(const config::ConfigNode& root, const ComponentRegist
     p.reject_unknown_keys({"file", "host", "restart", "max_restarts", "start"});
     DeployedProcess dp;
     dp.file = p.read_required<std::string>("file");
-    if (std::filesystem::path(dp.file).is_relative()) {
-      dp.file = (std::filesystem::path(root.file()).parent_path() / dp.file).lexically_normal().string();
-    }
+    dp.file = root.resolve_path(dp.file);
     p.read_optional("host", &dp.host);
     std::string restart = "never";
     p.read_optional("restart", &restart);

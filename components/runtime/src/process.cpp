@@ -42,10 +42,7 @@ ProcessSpec load_process_spec(const config::ConfigNode& root, const ComponentReg
   proc.read_optional("domain_id", &spec.domain_id);
   proc.check(spec.domain_id >= -1 && spec.domain_id <= 232, "domain_id", "must be in 0..232");
   proc.read_optional("participant_profile", &spec.participant_profile);
-  if (proc.read_optional("qos_file", &spec.qos_file) && !spec.qos_file.empty() &&
-      std::filesystem::path(spec.qos_file).is_relative()) {
-    spec.qos_file = (std::filesystem::path(root.file()).parent_path() / spec.qos_file).lexically_normal().string();
-  }
+  if (proc.read_optional("qos_file", &spec.qos_file)) spec.qos_file = root.resolve_path(spec.qos_file);
   proc.read_optional("duration_s", &spec.duration_s);
   proc.check(spec.duration_s >= 0.0, "duration_s", "must be >= 0 (0: run until stopped)");
   proc.read_optional("status_period_s", &spec.status_period_s);
@@ -67,10 +64,7 @@ ProcessSpec load_process_spec(const config::ConfigNode& root, const ComponentReg
             "unknown component type '" + cs.type + "' (known: " + join(registry.types()) + ")");
     c.check(!(c.has("config") && c.has("config_file")), "config_file", "give either config or config_file, not both");
     if (c.has("config_file")) {
-      std::string path = c.read_required<std::string>("config_file");
-      if (std::filesystem::path(path).is_relative()) {
-        path = (std::filesystem::path(root.file()).parent_path() / path).lexically_normal().string();
-      }
+      const std::string path = root.resolve_path(c.read_required<std::string>("config_file"));
       cs.config = cs.entry->load(config::ConfigNode::load_file(path));
     } else if (c.has("config")) {
       cs.config = cs.entry->load(c.child("config"));

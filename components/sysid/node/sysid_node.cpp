@@ -14,18 +14,11 @@
 #include "sysid_conversions.hpp"
 
 namespace mavstack::sysid {
-namespace {
-std::string relative_to(const config::ConfigNode& node, const std::string& path) {
-  if (std::filesystem::path(path).is_absolute()) return path;
-  return (std::filesystem::path(node.file()).parent_path() / path).lexically_normal().string();
-}
-}  // namespace
-
 SysidNodeConfig load_sysid_node_config(const config::ConfigNode& node) {
   node.reject_unknown_keys({"vehicle", "output", "options", "report_period_s", "max_duration_s", "max_pair_age_s"});
   SysidNodeConfig c;
-  c.vehicle_file = relative_to(node, node.read_required<std::string>("vehicle"));
-  c.output_file = relative_to(node, node.read_required<std::string>("output"));
+  c.vehicle_file = node.resolve_path(node.read_required<std::string>("vehicle"));
+  c.output_file = node.resolve_path(node.read_required<std::string>("output"));
   node.check(!c.output_file.empty(), "output", "must name a file");
   if (node.has("options")) c.options = load_sysid_options(node.child("options"));
   node.read_optional("report_period_s", &c.report_period_s);

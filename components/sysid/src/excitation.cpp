@@ -70,10 +70,7 @@ ExcitationScenario load_excitation_scenario(const config::ConfigNode& root) {
   const config::ConfigNode node = root.child("excitation");
   node.reject_unknown_keys({"vehicle", "sim", "duration", "hover_position", "roll", "pitch", "yaw", "thrust"});
   ExcitationScenario s;
-  const auto resolve = [&](const std::string& p) {
-    if (p.empty() || std::filesystem::path(p).is_absolute()) return p;
-    return (std::filesystem::path(node.file()).parent_path() / p).lexically_normal().string();
-  };
+  const auto resolve = [&](const std::string& p) { return node.resolve_path(p); };
   s.vehicle_file = resolve(node.read_required<std::string>("vehicle"));
   std::string sim;
   if (node.read_optional("sim", &sim)) s.sim_file = resolve(sim);

@@ -467,4 +467,9 @@ template Eigen::Vector3d ConfigNode::as<Eigen::Vector3d>() const;
 template Eigen::Vector4d ConfigNode::as<Eigen::Vector4d>() const;
 template Eigen::Matrix3d ConfigNode::as<Eigen::Matrix3d>() const;
 
+std::string ConfigNode::resolve_path(const std::string& path) const {
+  if (path.empty() || std::filesystem::path(path).is_absolute()) return path;
+  return (std::filesystem::path(file()).parent_path() / path).lexically_normal().string();
+}
+
 }  // namespace mavstack::config

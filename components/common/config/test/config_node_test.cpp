@@ -306,3 +306,16 @@ TEST(ConfigNodeLoad, LoadsFileAndNamesItInErrors) {
 
 }  // namespace
 }  // namespace mavstack::config
+
+namespace mavstack::config {
+namespace {
+// Relative paths in a config file are relative to that file; absolute ones stay as they are.
+TEST(ConfigNodeResolvePath, RelativeToTheFileAbsoluteKept) {
+  const ConfigNode node = ConfigNode::load_string("a: 1", "/deploy/processes/p.yaml");
+  EXPECT_EQ(node.resolve_path("../vehicles/firefly.yaml"), "/deploy/vehicles/firefly.yaml");
+  EXPECT_EQ(node.resolve_path("/abs/x.yaml"), "/abs/x.yaml");
+  EXPECT_EQ(node.child("a").resolve_path("q.xml"), "/deploy/processes/q.xml");
+  EXPECT_EQ(node.resolve_path(""), "");
+}
+}  // namespace
+}  // namespace mavstack::config

@@ -57,6 +57,9 @@ class ConfigNode {
   std::size_t size() const;  // sequence length or map size; 0 otherwise
 
   bool has(const std::string& key) const;  // false if this is not a map
+  /// `path` as given if absolute, else relative to the folder of the file this node was read from: config
+  /// files name other files relative to themselves, wherever the program runs.
+  std::string resolve_path(const std::string& path) const;
   /// @throws ConfigError at this node if it is not a map or has no `key`.
   ConfigNode child(const std::string& key) const;
   /// @throws ConfigError at this node if it is not a sequence or i is out of range.
