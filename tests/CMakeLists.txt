@@ -125,3 +125,8 @@ add_test(NAME fly_realtime_composed
           takeoff=0.1:0.3 hover=0.1:0.3 diagonal=0.15:0.4 land=0.15:0.4)
 set_tests_properties(fly_realtime_composed PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
 add_subdirectory(recorder)
+
+# Parameter identification from a recording (MCAP of the simulated excitation) equals the in-process run.
+add_test(NAME sysid_offline_recording
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sysid/offline_sysid_test.sh ${mav} ${MAVSTACK_SOURCE_DIR}/deploy/vehicles/firefly.yaml)
+set_tests_properties(sysid_offline_recording PROPERTIES TIMEOUT 180)

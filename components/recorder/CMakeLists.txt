@@ -1,5 +1,5 @@
 # Recorder: MCAP writer (pure C++) and a Cyclone DDS participant that records the stack's topics with it.
-add_library(mavstack_mcap src/mcap_writer.cpp)
+add_library(mavstack_mcap src/mcap_writer.cpp src/mcap_reader.cpp)
 add_library(mavstack::mcap ALIAS mavstack_mcap)
 target_include_directories(mavstack_mcap PUBLIC include)
 

@@ -1,5 +1,7 @@
 #include "mavstack/msg/type_table.hpp"
 
+#include <cstring>
+#include <memory>
 #include <sstream>
 
 #include "mavstack/msg/controlPubSubTypes.h"
@@ -81,6 +83,26 @@ void append_without_preprocessor(const char* text, std::string* out) {
   }
 }
 }  // namespace
+
+bool deserialize_cdr(const TypeEntry& type, const std::uint8_t* data, std::size_t size, void* sample) {
+  std::unique_ptr<eprosima::fastdds::dds::TopicDataType> support(type.create_type_support());
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(size));
+  std::memcpy(payload.data, data, size);
+  payload.length = static_cast<std::uint32_t>(size);
+  try {
+    return support->deserialize(&payload, sample);
+  } catch (...) {  // fastcdr throws on truncated input
+    return false;
+  }
+}
+
+std::vector<std::uint8_t> serialize_cdr(const TypeEntry& type, const void* sample) {
+  std::unique_ptr<eprosima::fastdds::dds::TopicDataType> support(type.create_type_support());
+  void* s = const_cast<void*>(sample);
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(support->getSerializedSizeProvider(s)());
+  if (!support->serialize(s, &payload)) return {};
+  return std::vector<std::uint8_t>(payload.data, payload.data + payload.length);
+}
 
 std::string self_contained_idl(std::string_view family) {
   const char* text = family_text(family);

@@ -4,9 +4,17 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <memory>
 
 #include "mavstack/allocation/allocation_setup.hpp"
 #include "mavstack/allocation/geometry_registry.hpp"
+#include "mavstack/common/eigen_arrays.hpp"
+#include "mavstack/msg/sensors.h"
+#include "mavstack/msg/type_table.hpp"
+#include "mavstack/recorder/mcap_reader.hpp"
+#include "mavstack/recorder/mcap_writer.hpp"
+#include "plant_conversions.hpp"
+#include "sysid_conversions.hpp"
 #include "mavstack/sim/sim_config.hpp"
 #include "mavstack/sysid/excitation.hpp"
 #include "mavstack/sysid/sysid_config.hpp"
@@ -25,12 +33,16 @@ int usage(const std::string& problem) {
                "mav sysid: %s\n"
                "usage: mav sysid --simulate VEHICLE.yaml [--scenario S.yaml] [--seconds S] [--seed N]\n"
                "                 [--csv FILE] [--output FILE]\n"
+               "       mav sysid FILE.mcap --vehicle VEHICLE.yaml [--output FILE]\n"
                "  --simulate  fly the excitation with this (physical-form) vehicle in the plant core\n"
+               "  FILE.mcap   a recording with imu and rotor_speeds (mav record / mav fly --record); --vehicle\n"
+               "              gives the geometry (A of Eq. 15) and the rotor speed unit\n"
                "  --scenario  excitation scenario (default deploy/scenarios/excitation.yaml)\n"
                "  --seconds   flight length (default: the scenario's)\n"
                "  --seed      plant noise seed (default: the sim file's)\n"
                "  --csv       write t, k and sigma per trace point\n"
-               "  --output    write the identified lumped vehicle file\n",
+               "  --output    write the identified lumped vehicle file\n"
+               "  --record-samples FILE.mcap  also write the simulated imu and rotor_speeds as a recording\n",
                problem.c_str());
   return kExitUsage;
 }
@@ -45,6 +57,45 @@ bool take(std::vector<std::string>* args, const std::string& name, std::string* 
   }
   return false;
 }
+// Offline identification on a recording: imu and rotor_speeds in file order into the same estimator.
+int identify_recording(const std::string& file, const std::string& vehicle_file, const std::string& output) {
+  allocation::GeometryRegistry registry;
+  allocation::register_builtin_geometries(registry);
+  const allocation::AllocationSetup setup = allocation::load_allocation_file(vehicle_file, &registry);
+  sysid::SysidEstimator estimator(setup.geometry->allocation_matrix(),
+                                  setup.vehicle.rotor_speed_unit_rad_s * kSigmaPerUnit, sysid::SysidOptions{});
+  sysid::SamplePairer pairer(1000000);
+  msg::ImuSample imu;
+  msg::RotorSpeeds speeds;
+  std::uint64_t n_imu = 0, n_speeds = 0, bad = 0;
+  const std::uint64_t total = recorder::read_mcap(file, [&](const recorder::McapMessage& m) {
+    if (m.topic == "mavstack/imu") {
+      if (!msg::deserialize_cdr(msg::type_entry<msg::ImuSample>(), m.data.data(), m.data.size(), &imu)) return void(++bad);
+      ++n_imu;
+      if (auto s = pairer.add_imu(imu.header().stamp_ns(), to_eigen(imu.gyro_B()), to_eigen(imu.accel_B()))) estimator.add(*s);
+    } else if (m.topic == "mavstack/rotor_speeds") {
+      if (!msg::deserialize_cdr(msg::type_entry<msg::RotorSpeeds>(), m.data.data(), m.data.size(), &speeds)) return void(++bad);
+      ++n_speeds;
+      if (auto v = sysid::to_core(speeds)) pairer.add_rotor_speeds(speeds.header().stamp_ns(), *v);
+    }
+  });
+  std::printf("%s: %llu messages, %llu imu, %llu rotor_speeds, %llu undecodable\n", file.c_str(),
+              static_cast<unsigned long long>(total), static_cast<unsigned long long>(n_imu),
+              static_cast<unsigned long long>(n_speeds), static_cast<unsigned long long>(bad));
+  if (n_imu == 0 || n_speeds == 0) {
+    std::fprintf(stderr, "mav sysid: %s has no imu or no rotor_speeds samples\n", file.c_str());
+    return 1;
+  }
+  const sysid::SysidResult result = estimator.result();
+  std::printf("%s", sysid::format_result(result).c_str());
+  if (!output.empty()) {
+    std::ofstream out(output);
+    out << sysid::lumped_vehicle_yaml(setup.vehicle, result, "mav sysid " + file);
+    if (!out) return usage("cannot write " + output);
+    std::printf("identified vehicle written to %s\n", output.c_str());
+  }
+  return 0;
+}
 }  // namespace
 
 int run_sysid(const std::vector<std::string>& arguments) {
@@ -57,14 +108,13 @@ int run_sysid(const std::vector<std::string>& arguments) {
   take(&args, "--seed", &seed);
   take(&args, "--csv", &csv);
   take(&args, "--output", &output);
+  std::string record_samples;
+  take(&args, "--record-samples", &record_samples);
   if (!simulate) {
-    if (args.size() == 1) {
-      // TODO(lead): offline input `mav sysid FILE.mcap` once the recorder's MCAP reader lands (#8):
-      // read imu and rotor_speeds in stamp order into SamplePairer / SysidEstimator::add, exactly
-      // as the --simulate loop below does with the plant's StepOutputs.
-      return usage("reading recordings (" + args[0] + ") is not implemented yet; use --simulate");
-    }
-    return usage("expected --simulate VEHICLE.yaml");
+    std::string vehicle;
+    take(&args, "--vehicle", &vehicle);
+    if (args.size() != 1 || vehicle.empty()) return usage("expected --simulate VEHICLE.yaml, or FILE.mcap --vehicle VEHICLE.yaml");
+    return identify_recording(args[0], vehicle, output);
   }
   if (!args.empty()) return usage("unexpected argument '" + args[0] + "'");
 
@@ -90,14 +140,38 @@ int run_sysid(const std::vector<std::string>& arguments) {
   sysid::SysidEstimator estimator(setup.geometry->allocation_matrix(),
                                   setup.vehicle.rotor_speed_unit_rad_s * kSigmaPerUnit, sysid::SysidOptions{});
   sysid::SamplePairer pairer(1000000);
+  // Optionally the same samples as a recording, in the stack's message types (the offline path's input).
+  std::unique_ptr<recorder::McapWriter> writer;
+  std::uint16_t imu_channel = 0, speeds_channel = 0;
+  if (!record_samples.empty()) {
+    writer = std::make_unique<recorder::McapWriter>(record_samples);
+    const std::uint16_t schema = writer->add_schema("mavstack::msg::ImuSample", "omgidl", msg::self_contained_idl("sensors"));
+    const std::uint16_t schema2 = writer->add_schema("mavstack::msg::RotorSpeeds", "omgidl", msg::self_contained_idl("sensors"));
+    imu_channel = writer->add_channel(schema, "mavstack/imu", "cdr", {});
+    speeds_channel = writer->add_channel(schema2, "mavstack/rotor_speeds", "cdr", {});
+  }
+  const auto record = [&](std::uint16_t channel, std::uint64_t stamp, const std::vector<std::uint8_t>& bytes) {
+    writer->write_message(channel, stamp, stamp, bytes.data(), bytes.size());
+  };
   const sysid::ExcitationStats stats =
       sysid::fly_excitation(sysid::plant_model(setup.vehicle, *setup.geometry), config, scenario,
                             [&](const sim::StepOutputs& out) {
-                              for (const auto& m : out.rotor_speeds) pairer.add_rotor_speeds(m.stamp_ns, m.speed_rad_s);
+                              for (const auto& m : out.rotor_speeds) {
+                                pairer.add_rotor_speeds(m.stamp_ns, m.speed_rad_s);
+                                if (writer) {
+                                  const msg::RotorSpeeds rs = sim::to_msg(m, setup.vehicle.rotor_speed_unit_rad_s);
+                                  record(speeds_channel, m.stamp_ns, msg::serialize_cdr(msg::type_entry<msg::RotorSpeeds>(), &rs));
+                                }
+                              }
                               for (const auto& imu : out.imu) {
                                 if (auto s = pairer.add_imu(imu.stamp_ns, imu.w_B, imu.f_B)) estimator.add(*s);
+                                if (writer) {
+                                  const msg::ImuSample is = sim::to_msg(imu);
+                                  record(imu_channel, imu.stamp_ns, msg::serialize_cdr(msg::type_entry<msg::ImuSample>(), &is));
+                                }
                               }
                             });
+  if (writer) writer->close();
   const sysid::SysidResult result = estimator.result();
   std::printf("excitation: %.1f s, max |w| [%.2f %.2f %.2f] rad/s, max position error %.2f m, rotors %.0f..%.0f rad/s\n",
               scenario.duration_s, stats.max_rate_B.x(), stats.max_rate_B.y(), stats.max_rate_B.z(),

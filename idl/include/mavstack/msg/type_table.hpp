@@ -1,6 +1,8 @@
 #pragma once
 // Every topic type once, type-erased, so that the DDS runtime, the recorder and the tools handle any
 // mavstack message without including Fast DDS headers (they cost seconds per translation unit).
+#include <cstddef>
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -27,6 +29,13 @@ const TypeEntry* find_type(std::string_view name);
 /// Compile-time lookup; specialized for every topic type in type_table.cpp (a link error otherwise).
 template <class T>
 const TypeEntry& type_entry();
+
+/// Decodes CDR bytes (with their 4-byte encapsulation header, as recorded) into `sample` of `type`;
+/// false if they do not decode.
+bool deserialize_cdr(const TypeEntry& type, const std::uint8_t* data, std::size_t size, void* sample);
+
+/// CDR bytes of `sample` (with the 4-byte encapsulation header), as Fast DDS puts them on the wire.
+std::vector<std::uint8_t> serialize_cdr(const TypeEntry& type, const void* sample);
 
 /// Self-contained IDL for one family: header.idl and the family's text with preprocessor lines
 /// removed, as Foxglove's OMG IDL parser and MCAP 'omgidl' schemas want it.
