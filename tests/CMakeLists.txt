@@ -130,3 +130,10 @@ add_subdirectory(recorder)
 add_test(NAME sysid_offline_recording
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sysid/offline_sysid_test.sh ${mav} ${MAVSTACK_SOURCE_DIR}/deploy/vehicles/firefly.yaml)
 set_tests_properties(sysid_offline_recording PROPERTIES TIMEOUT 180)
+
+# The live sysid component over DDS.
+add_executable(sysid_node_test sysid/sysid_node_test.cpp)
+target_link_libraries(sysid_node_test PRIVATE mavstack::builtin mavstack::runtime mavstack::dds mavstack::config
+  mavstack::sysid_excitation mavstack_sim_conversions mavstack::allocation mavstack::vehicle GTest::gtest_main)
+target_compile_definitions(sysid_node_test PRIVATE MAVSTACK_SOURCE_DIR="${MAVSTACK_SOURCE_DIR}")
+gtest_discover_tests(sysid_node_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 180)
