@@ -137,3 +137,8 @@ target_link_libraries(sysid_node_test PRIVATE mavstack::builtin mavstack::runtim
   mavstack::sysid_excitation mavstack_sim_conversions mavstack::allocation mavstack::vehicle GTest::gtest_main)
 target_compile_definitions(sysid_node_test PRIVATE MAVSTACK_SOURCE_DIR="${MAVSTACK_SOURCE_DIR}")
 gtest_discover_tests(sysid_node_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 180)
+
+# DDS tests that host a process spec on a thread (support/hosted_process.hpp).
+foreach(t control_nodes_test estimator_node_test trajectory_service_test sysid_node_test)
+  target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+endforeach()

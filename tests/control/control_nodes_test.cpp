@@ -21,29 +21,14 @@
 #include "mavstack/position_control/inversion_controller_config.hpp"
 #include "mavstack/rate_control/rate_controller_config.hpp"
 #include "mavstack/runtime/process.hpp"
+#include "hosted_process.hpp"
 #include "trajectory_conversions.hpp"
 
 namespace mavstack {
 namespace {
 constexpr double kTimeoutS = 15.0;
 
-// Runs one process spec in a thread until the test ends.
-class HostedProcess {
- public:
-  explicit HostedProcess(const std::string& yaml)
-      : spec_(runtime::load_process_spec(config::ConfigNode::load_string(yaml, "test_process.yaml"),
-                                         runtime::builtin_registry())),
-        thread_([this] { runtime::run_process(spec_, stop_); }) {}
-  ~HostedProcess() {
-    stop_ = true;
-    thread_.join();
-  }
-
- private:
-  runtime::ProcessSpec spec_;
-  std::atomic<bool> stop_{false};
-  std::thread thread_;
-};
+using test::HostedProcess;
 
 template <class T>
 class Inbox {

@@ -11,24 +11,13 @@
 #include "mavstack/msg/sensors.h"
 #include "mavstack/msg/state.h"
 #include "mavstack/msg/status.h"
-#include "mavstack/runtime/process.hpp"
+#include "hosted_process.hpp"
 
 namespace mavstack {
 namespace {
 TEST(EstimatorNode, InitializesAndResetsOnRequest) {
   const std::string yaml = "process: {name: est, domain_id: 77}\ncomponents:\n  - {name: ekf, type: estimator}\n";
-  const runtime::ProcessSpec spec =
-      runtime::load_process_spec(config::ConfigNode::load_string(yaml, "est.yaml"), runtime::builtin_registry());
-  std::atomic<bool> stop{false};
-  std::thread host([&] { runtime::run_process(spec, stop); });
-  struct Join {  // a failed ASSERT returns early: stop and join the host, never terminate
-    std::atomic<bool>& stop;
-    std::thread& thread;
-    ~Join() {
-      stop = true;
-      if (thread.joinable()) thread.join();
-    }
-  } join{stop, host};
+  test::HostedProcess host(yaml);
 
   dds::ParticipantOptions o;
   o.domain_id = 77;

@@ -16,6 +16,7 @@
 #include "mavstack/sim/sim_config.hpp"
 #include "mavstack/sysid/excitation.hpp"
 #include "mavstack/vehicle/vehicle_description.hpp"
+#include "hosted_process.hpp"
 #include "plant_conversions.hpp"
 
 namespace mavstack {
@@ -27,18 +28,7 @@ TEST(SysidNode, IdentifiesKFromStreamedExcitation) {
   std::filesystem::remove(out);
   const std::string yaml = "process: {name: sysid, domain_id: 78}\ncomponents:\n  - {name: sysid, type: sysid, config: {vehicle: " +
                            kVehicle + ", output: " + out + "}}\n";
-  const runtime::ProcessSpec spec =
-      runtime::load_process_spec(config::ConfigNode::load_string(yaml, "sysid.yaml"), runtime::builtin_registry());
-  std::atomic<bool> stop{false};
-  std::thread host([&] { runtime::run_process(spec, stop); });
-  struct Join {
-    std::atomic<bool>& stop;
-    std::thread& thread;
-    ~Join() {
-      stop = true;
-      if (thread.joinable()) thread.join();
-    }
-  } join{stop, host};
+  test::HostedProcess host(yaml);
 
   dds::ParticipantOptions o;
   o.domain_id = 78;
@@ -71,8 +61,7 @@ TEST(SysidNode, IdentifiesKFromStreamedExcitation) {
                           if (++step % 8 == 0) std::this_thread::sleep_for(std::chrono::microseconds(400));
                         });
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  stop = true;
-  host.join();
+  host.stop();
 
   ASSERT_TRUE(std::filesystem::exists(out)) << "no identified vehicle file written on stop";
   const vehicle::VehicleDescription identified = vehicle::load_vehicle_file(out);

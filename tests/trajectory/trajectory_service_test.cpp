@@ -13,6 +13,7 @@
 #include "mavstack/config/config_node.hpp"
 #include "mavstack/dds/endpoint.hpp"
 #include "mavstack/msg/trajectory.h"
+#include "hosted_process.hpp"
 #include "mavstack/runtime/process.hpp"
 #include "mavstack/trajectory/trajectory_request.hpp"
 #include "trajectory_conversions.hpp"
@@ -67,18 +68,7 @@ TEST(TrajectoryService, AcceptsPlansAndRejectsBadRequestsKeepingTheActiveTraject
       "process: {name: ts, domain_id: 69}\n"
       "components:\n"
       "  - {name: ts, type: trajectory_service, config: {max_segments: 50, geofence: {min: [-10, -10, 0], max: [10, 10, 5]}}}\n";
-  const runtime::ProcessSpec spec =
-      runtime::load_process_spec(config::ConfigNode::load_string(yaml, "ts.yaml"), runtime::builtin_registry());
-  std::atomic<bool> stop{false};
-  std::thread host([&] { runtime::run_process(spec, stop); });
-  struct Join {  // a failed ASSERT returns early: stop and join the host, never terminate
-    std::atomic<bool>& stop;
-    std::thread& thread;
-    ~Join() {
-      stop = true;
-      if (thread.joinable()) thread.join();
-    }
-  } join{stop, host};
+  test::HostedProcess host(yaml);
 
   dds::ParticipantOptions o;
   o.domain_id = kDomain;
