@@ -17,23 +17,9 @@ domain=${4:-98}
 fail() { echo "FAIL recorder_end_to_end: $*" >&2; exit 1; }
 command -v "$node" >/dev/null 2>&1 || fail "node not found ('$node'): install Node.js >= 18 and re-run cmake"
 
-installed_ok() {
-  "$node" -e '
-    const fs = require("fs"), path = require("path");
-    const dir = process.argv[1];
-    const want = JSON.parse(fs.readFileSync(path.join(dir, "package.json"), "utf8")).devDependencies;
-    for (const [name, version] of Object.entries(want)) {
-      const p = path.join(dir, "node_modules", name, "package.json");
-      if (!fs.existsSync(p) || JSON.parse(fs.readFileSync(p, "utf8")).version !== version) process.exit(1);
-    }' "$here"
-}
-if ! installed_ok; then
-  echo "recorder_end_to_end: installing the pinned packages: npm ci in $here"
-  command -v "$npm" >/dev/null 2>&1 || fail "npm not found ('$npm') and $here/node_modules lacks the pinned packages"
-  (cd "$here" && "$npm" ci --no-audit --no-fund) ||
-    fail "'npm ci' failed in $here (no access to the npm registry?). Run it once with network access; node_modules/ is reused afterwards."
-  installed_ok || fail "npm ci did not install the versions pinned in $here/package.json"
-fi
+# shellcheck source=../support/npm_pinned.sh
+source "$here/../support/npm_pinned.sh"
+ensure_pinned_npm "$here" "$node" "$npm" recorder_end_to_end
 
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/recorder_e2e.XXXXXX")
 rec_pid=
