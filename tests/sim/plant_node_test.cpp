@@ -91,8 +91,11 @@ TEST(PlantNode, LockstepMatchesTheCoreBitForBit) {
   std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the last ground truth sample in flight
   std::lock_guard<std::mutex> lock(m);
   ASSERT_GE(imu_stamps.size(), static_cast<std::size_t>(kSteps));
+  // A step whose answer was lost (e.g. before discovery completed both ways) is re-requested: its IMU
+  // sample comes again. Repeats are allowed, gaps are not: every step's sample arrives, in order.
   for (std::size_t i = 1; i < imu_stamps.size(); ++i) {
-    ASSERT_EQ(imu_stamps[i] - imu_stamps[i - 1], 1'000'000u) << "IMU sample " << i << " skipped or repeated";
+    const std::uint64_t d = imu_stamps[i] - imu_stamps[i - 1];
+    ASSERT_TRUE(d == 0u || d == 1'000'000u) << "IMU sample " << i << " skipped or out of order (" << d << " ns)";
   }
   EXPECT_EQ(last_truth.header().stamp_ns(), plant.time_ns());
   EXPECT_GT(plant.state().body.p_W.z(), 0.0) << "the vehicle took off";
