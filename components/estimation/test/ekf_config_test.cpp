@@ -4,6 +4,7 @@
 #include <string>
 
 #include "mavstack/config/config_node.hpp"
+#include "mavstack/config/config_test_support.hpp"
 #include "mavstack/estimation/ekf.hpp"
 #include "mavstack/estimation/ekf_config.hpp"
 
@@ -16,15 +17,7 @@ constexpr const char* kName = "test/ekf.yaml";
 
 EkfConfig load(const std::string& doc) { return load_ekf_config(ConfigNode::load_string(doc, kName)); }
 
-ConfigError error_of(const std::string& doc) {
-  try {
-    load(doc);
-  } catch (const ConfigError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "no ConfigError for:\n" << doc;
-  return ConfigError(kName, 0, 0, "", "<none>");
-}
+ConfigError error_of(const std::string& doc) { return config::config_error_of(&load_ekf_config, doc, kName); }
 
 // The shipped file loads, equals the defaults, and builds a filter.
 TEST(EkfConfig, ShippedFileMatchesDefaults) {
