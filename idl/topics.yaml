@@ -54,6 +54,13 @@ topics:
     deadline_periods: 20
     from: position controller
     to: rate loop
+  controller_reference:
+    dds_name: mavstack/controller_reference
+    type: mavstack::msg::ControllerReference
+    qos: control
+    rate_hz: 1000
+    from: position controller
+    to: recorder, report (evaluation only)
   angular_accel_thrust:
     dds_name: mavstack/angular_accel_thrust
     type: mavstack::msg::AngularAccelThrust
@@ -105,6 +112,13 @@ topics:
     rate_hz: 2
     from: every component
     to: launcher, ground station, recorder
+  flight_phase:
+    dds_name: mavstack/flight_phase
+    type: mavstack::msg::FlightPhase
+    qos: reply
+    rate_hz: 0
+    from: scenario runner (mav fly)
+    to: recorder, report
   reset_request:
     dds_name: mavstack/reset_request
     type: mavstack::msg::ResetRequest

@@ -31,11 +31,13 @@ TypeEntry make_entry(const char* name, const char* family) {
   X(RateThrustCommand, control)                     \
   X(AngularAccelThrust, control)                    \
   X(RotorCommand, control)                          \
+  X(ControllerReference, control)                   \
   X(RotorFailureSet, control)                       \
   X(Trajectory, trajectory)                         \
   X(TrajectoryRequest, trajectory)                  \
   X(TrajectoryReply, trajectory)                    \
   X(ComponentStatus, status)                        \
+  X(FlightPhase, status)                            \
   X(ResetRequest, status)
 
 const std::vector<TypeEntry>& type_table() {

@@ -96,6 +96,9 @@ TEST(ControlNodes, PositionControllerOutputEqualsCoreOnSameInput) {
   std::atomic<std::uint64_t> trajectories_seen{0};
   dds::Reader<msg::RateThrustCommand> reader(p, "rate_thrust_command",
                                              [&](const msg::RateThrustCommand& c, const dds::SampleInfo&) { commands.put(c); });
+  Inbox<msg::ControllerReference> references;
+  dds::Reader<msg::ControllerReference> reference_reader(
+      p, "controller_reference", [&](const msg::ControllerReference& r, const dds::SampleInfo&) { references.put(r); });
   dds::Reader<msg::ComponentStatus> status(p, "status", [&](const msg::ComponentStatus& s, const dds::SampleInfo&) {
     for (const auto& c : s.counters()) {
       if (c.name() == "trajectories") trajectories_seen = c.value();
@@ -105,6 +108,7 @@ TEST(ControlNodes, PositionControllerOutputEqualsCoreOnSameInput) {
   dds::Writer<msg::VehicleState> state_writer(p, "vehicle_state");
   ASSERT_TRUE(state_writer.wait_for_matched(1, kTimeoutS));
   ASSERT_TRUE(reader.wait_for_matched(1, kTimeoutS));
+  ASSERT_TRUE(reference_reader.wait_for_matched(1, kTimeoutS));
 
   const std::uint64_t t0 = 10'000'000'000ull;
   const trajectory::StampedTrajectory traj = straight_line(t0);
@@ -145,6 +149,25 @@ TEST(ControlNodes, PositionControllerOutputEqualsCoreOnSameInput) {
     EXPECT_EQ(c.w_cmd_B()[1], want.w_cmd_B.y()) << st;
     EXPECT_EQ(c.w_cmd_B()[2], want.w_cmd_B.z()) << st;
     EXPECT_EQ(c.status_flags() & (msg::CONTROL_NO_TRAJECTORY | msg::CONTROL_FALLBACK), 0u) << st;
+  }
+  // The published reference is the trajectory's flat state at the answered stamp, with the estimate used.
+  references.wait_for(1, kTimeoutS);
+  const auto refs = references.items();
+  ASSERT_GE(refs.size(), 1u);
+  for (const msg::ControllerReference& r : refs) {
+    const std::uint64_t st = r.header().stamp_ns();
+    const trajectory::FlatState f = traj.polynomial.sample(static_cast<double>(st - t0) * 1e-9);
+    EXPECT_EQ(r.trajectory_id(), traj.trajectory_id);
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_NEAR(r.p_ref_W()[k], f.p_W[k], 1e-12) << st;
+      EXPECT_NEAR(r.v_ref_W()[k], f.v_W[k], 1e-12) << st;
+      EXPECT_NEAR(r.a_ref_W()[k], f.a_W[k], 1e-12) << st;
+      EXPECT_NEAR(r.j_ref_W()[k], f.j_W[k], 1e-12) << st;
+      EXPECT_EQ(r.p_est_W()[k], state_at(st).p_W()[k]);
+    }
+    EXPECT_NEAR(r.yaw_ref(), f.yaw, 1e-12);
+    EXPECT_NEAR(r.yaw_rate_ref(), f.yaw_rate, 1e-12);
+    EXPECT_GT(std::abs(r.j_ref_W()[0]), 0.1);  // x = 0.02 t^3: j = 0.12 m/s^3, so the check can fail
   }
 }
 

@@ -146,7 +146,7 @@ const Fixture k_fixtures[] = {
     FIXTURE(ImuSample),         FIXTURE(PoseMeasurement), FIXTURE(RotorSpeeds),       FIXTURE(GroundTruth),
     FIXTURE(VehicleState),      FIXTURE(RateThrustCommand), FIXTURE(AngularAccelThrust), FIXTURE(RotorCommand),
     FIXTURE(RotorFailureSet),   FIXTURE(Trajectory),      FIXTURE(TrajectoryRequest), FIXTURE(TrajectoryReply),
-    FIXTURE(ComponentStatus),   FIXTURE(ResetRequest),
+    FIXTURE(ComponentStatus),   FIXTURE(ResetRequest), FIXTURE(ControllerReference), FIXTURE(FlightPhase),
 };
 #undef FIXTURE
 

@@ -68,6 +68,10 @@ template <class V> inline void fields(V& v, StatusCounter& s) { F(name); F(value
 template <class V> inline void fields(V& v, ComponentStatus& s) {
   F(header); F(component_name); F(process_name); F(pid); F(level); F(flags); F(message); F(counters);
 }
+template <class V> inline void fields(V& v, ControllerReference& s) {
+  F(header); F(trajectory_id); F(p_ref_W); F(v_ref_W); F(a_ref_W); F(j_ref_W); F(yaw_ref); F(yaw_rate_ref); F(p_est_W); F(status_flags);
+}
+template <class V> inline void fields(V& v, FlightPhase& s) { F(header); F(scenario); F(index); F(name); F(start_ns); F(end_ns); F(request_id); }
 template <class V> inline void fields(V& v, ResetRequest& s) { F(header); F(request_id); F(component_name); }
 #undef F
 

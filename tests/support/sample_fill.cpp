@@ -34,7 +34,7 @@ void fill_sample(const msg::TypeEntry& type, void* sample, std::uint64_t seed) {
       MAVSTACK_FILL(GroundTruth) MAVSTACK_FILL(VehicleState) MAVSTACK_FILL(RateThrustCommand)
       MAVSTACK_FILL(AngularAccelThrust) MAVSTACK_FILL(RotorCommand) MAVSTACK_FILL(RotorFailureSet)
       MAVSTACK_FILL(Trajectory) MAVSTACK_FILL(TrajectoryRequest) MAVSTACK_FILL(TrajectoryReply)
-      MAVSTACK_FILL(ComponentStatus) MAVSTACK_FILL(ResetRequest) false;
+      MAVSTACK_FILL(ComponentStatus) MAVSTACK_FILL(ResetRequest) MAVSTACK_FILL(ControllerReference) MAVSTACK_FILL(FlightPhase) false;
 #undef MAVSTACK_FILL
   if (!known) die(std::string("no field list for ") + type.name + ": add one to sample_fields.hpp");
 }

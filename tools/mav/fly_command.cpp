@@ -21,6 +21,7 @@
 #include "mavstack/dds/endpoint.hpp"
 #include "mavstack/msg/sensors.h"
 #include "mavstack/msg/state.h"
+#include "mavstack/msg/status.h"
 #include "mavstack/msg/trajectory.h"
 #include "mavstack/recorder/recorder.hpp"
 #include "mavstack/trajectory/trajectory_request_config.hpp"
@@ -50,6 +51,7 @@ Scenario load_scenario(const config::ConfigNode& root) {
   head.reject_unknown_keys({"name", "deployment", "timeout_s"});
   Scenario s;
   s.name = head.read_required<std::string>("name");
+  head.check(!s.name.empty() && s.name.size() <= 64, "name", "must be 1 to 64 characters (FlightPhase.scenario)");
   s.deployment = head.resolve_path(head.read_required<std::string>("deployment"));
   head.read_optional("timeout_s", &s.timeout_s);
   head.check(s.timeout_s > 0.0, "timeout_s", "must be > 0");
@@ -60,6 +62,7 @@ Scenario load_scenario(const config::ConfigNode& root) {
     p.reject_unknown_keys({"name", "trajectory", "hover_s", "settle_s"});
     Phase ph;
     ph.name = p.read_required<std::string>("name");
+    p.check(!ph.name.empty() && ph.name.size() <= 64, "name", "must be 1 to 64 characters (FlightPhase.name)");
     p.check(p.has("trajectory") != p.has("hover_s"), "trajectory", "a phase has either trajectory or hover_s");
     if (p.has("trajectory")) {
       ph.request = trajectory::load_trajectory_request(
@@ -157,6 +160,7 @@ int run_fly(const std::vector<std::string>& in, const std::atomic<bool>& stop) {
   o.name = "mav_fly";
   dds::Participant participant(o);
   dds::Writer<msg::TrajectoryRequest> requests(participant, "trajectory_request");
+  dds::Writer<msg::FlightPhase> phases(participant, "flight_phase");
   dds::Reader<msg::TrajectoryReply> replies(participant, "trajectory_reply", [&](const msg::TrajectoryReply& r, const dds::SampleInfo&) {
     std::lock_guard<std::mutex> lock(flight.m);
     flight.replies[r.request_id()] = r;
@@ -235,7 +239,8 @@ int run_fly(const std::vector<std::string>& in, const std::atomic<bool>& stop) {
     }
   }
   requests.wait_for_matched(1, 20.0);
-  if (rec && !rec->wait_for_writers({"trajectory_request", "trajectory_reply", "ground_truth", "vehicle_state"}, 10.0)) {
+  if (rec && !rec->wait_for_writers({"trajectory_request", "trajectory_reply", "flight_phase", "ground_truth", "vehicle_state",
+                                                "controller_reference"}, 10.0)) {
     std::fprintf(stderr, "[warn] [fly] the recorder has not matched every writer yet; the recording may miss samples\n");
   }
   // Phase boundaries are fixed in simulated time, so that a lockstep flight does not depend on how fast
@@ -291,6 +296,17 @@ int run_fly(const std::vector<std::string>& in, const std::atomic<bool>& stop) {
     }
     flight.window_end.push_back(end);
     next_start = end;
+    msg::FlightPhase fp;
+    fp.header().stamp_ns(flight.window_start.back());
+    fp.header().sample_stamp_ns(flight.window_start.back());
+    fp.scenario(scenario.name);
+    fp.index(static_cast<std::uint16_t>(i));
+    fp.name(phase.name);
+    fp.start_ns(flight.window_start.back());
+    fp.end_ns(end);
+    fp.request_id(phase.request ? i + 1 : 0);
+    lock.unlock();
+    phases.publish(fp);
   }
   {
     // The last phase's window must have passed before the deployment stops.

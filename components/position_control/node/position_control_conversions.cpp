@@ -22,10 +22,34 @@ std::uint32_t to_msg_flags(std::uint32_t flags) {
   return out;
 }
 
+namespace {
+msg::StampHeader answer_header(const msg::StampHeader& input) {
+  msg::StampHeader h;
+  h.stamp_ns(input.stamp_ns());
+  h.sample_stamp_ns(input.sample_stamp_ns() != 0 ? input.sample_stamp_ns() : input.stamp_ns());
+  return h;
+}
+}  // namespace
+
+msg::ControllerReference to_reference_msg(const PositionCommand& command, const ControllerState& state,
+                                          const msg::StampHeader& input, std::uint64_t trajectory_id) {
+  msg::ControllerReference m;
+  m.header(answer_header(input));
+  m.trajectory_id(trajectory_id);
+  m.p_ref_W(to_array<3>(command.p_ref_W));
+  m.v_ref_W(to_array<3>(command.v_ref_W));
+  m.a_ref_W(to_array<3>(command.a_ref_W));
+  m.j_ref_W(to_array<3>(command.j_ref_W));
+  m.yaw_ref(command.yaw_ref);
+  m.yaw_rate_ref(command.yaw_rate_ref);
+  m.p_est_W(to_array<3>(state.p_W));
+  m.status_flags(to_msg_flags(command.flags));
+  return m;
+}
+
 msg::RateThrustCommand to_msg(const PositionCommand& command, const msg::StampHeader& input) {
   msg::RateThrustCommand m;
-  m.header().stamp_ns(input.stamp_ns());
-  m.header().sample_stamp_ns(input.sample_stamp_ns() != 0 ? input.sample_stamp_ns() : input.stamp_ns());
+  m.header(answer_header(input));
   m.w_cmd_B(to_array<3>(command.w_cmd_B));
   m.thrust_m_s2(command.thrust);
   m.status_flags(to_msg_flags(command.flags));

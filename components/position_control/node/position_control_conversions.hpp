@@ -11,6 +11,9 @@ namespace mavstack::position_control {
 ControllerState to_core(const msg::VehicleState& state);
 /// The command for the rate loop, stamped with the state it answers.
 msg::RateThrustCommand to_msg(const PositionCommand& command, const msg::StampHeader& input);
+/// The reference of one update with the estimate it used, stamped like the command.
+msg::ControllerReference to_reference_msg(const PositionCommand& command, const ControllerState& state,
+                                          const msg::StampHeader& input, std::uint64_t trajectory_id);
 /// CommandFlag bits -> msg::CONTROL_* bits.
 std::uint32_t to_msg_flags(std::uint32_t flags);
 }  // namespace mavstack::position_control

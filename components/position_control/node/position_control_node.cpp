@@ -17,6 +17,7 @@ class PositionControlNode : public runtime::Component {
       : name_(ctx.instance_name),
         core_(config),
         command_writer_(ctx.participant, "rate_thrust_command"),
+        reference_writer_(ctx.participant, "controller_reference"),
         trajectory_reader_(ctx.participant, "trajectory",
                            [this](const msg::Trajectory& t, const dds::SampleInfo&) { on_trajectory(t); }),
         state_reader_(ctx.participant, "vehicle_state",
@@ -55,10 +56,15 @@ class PositionControlNode : public runtime::Component {
     }
     ActiveTrajectory reference;
     if (active_) reference = ActiveTrajectory{&active_->polynomial, active_->start_time_ns};
-    const PositionCommand command = core_.update(to_core(state), reference);
+    const ControllerState input = to_core(state);
+    const PositionCommand command = core_.update(input, reference);
     if (command.has(kFallback)) ++fallbacks_;
     msg::RateThrustCommand out = to_msg(command, state.header());
     command_writer_.publish(out);
+    // After the command: the reference is for recordings and must not delay the loop.
+    const std::uint64_t flying = (active_ && !command.has(kNoTrajectory)) ? active_->trajectory_id : 0;
+    msg::ControllerReference ref = to_reference_msg(command, input, state.header(), flying);
+    reference_writer_.publish(ref);
     ++updates_;
   }
 
@@ -69,6 +75,7 @@ class PositionControlNode : public runtime::Component {
   std::shared_ptr<const trajectory::StampedTrajectory> pending_;  // guarded by slot_mutex_
   std::atomic<std::uint64_t> updates_{0}, fallbacks_{0}, trajectories_{0}, rejected_{0};
   dds::Writer<msg::RateThrustCommand> command_writer_;
+  dds::Writer<msg::ControllerReference> reference_writer_;
   dds::Reader<msg::Trajectory> trajectory_reader_;  // readers last: destroyed first
   dds::Reader<msg::VehicleState> state_reader_;
 };

@@ -147,7 +147,11 @@ PositionCommand InversionController::update(const ControllerState& state, const 
   last_p_ref_W_ = p_ref;
   last_yaw_ref_ = yaw_ref;
   out.p_ref_W = p_ref;
+  out.v_ref_W = v_ref;
+  out.a_ref_W = a_ref;
+  out.j_ref_W = j_ref;
   out.yaw_ref = yaw_ref;
+  out.yaw_rate_ref = yaw_rate_ref;
 
   // Measured acceleration, first-order low-pass on the stamps (backward Euler: stable for any dt).
   Eigen::Vector3d a_fb = state.a_W;

@@ -45,8 +45,13 @@ struct PositionCommand {
   Eigen::Vector3d w_cmd_B{Eigen::Vector3d::Zero()};  // commanded body rates (rad/s)
   double thrust{0.0};                                // T: mass-normalized thrust along z_B (m/s^2)
   std::uint32_t flags{0};                            // CommandFlag bits
-  Eigen::Vector3d p_ref_W{Eigen::Vector3d::Zero()};  // reference used (m); for status/logging
-  double yaw_ref{0.0};                               // reference yaw (rad)
+  // The reference this update flew (published for recordings). In a fallback: the last one, at rest.
+  Eigen::Vector3d p_ref_W{Eigen::Vector3d::Zero()};  // m
+  Eigen::Vector3d v_ref_W{Eigen::Vector3d::Zero()};  // m/s
+  Eigen::Vector3d a_ref_W{Eigen::Vector3d::Zero()};  // m/s^2
+  Eigen::Vector3d j_ref_W{Eigen::Vector3d::Zero()};  // m/s^3
+  double yaw_ref{0.0};                               // rad
+  double yaw_rate_ref{0.0};                          // rad/s
   bool has(CommandFlag f) const { return (flags & f) != 0u; }
 };
 
