@@ -16,6 +16,11 @@
       </Interfaces>
       <AllowMulticast>false</AllowMulticast>
     </General>
+    <Internal>
+      <!-- Lockstep flights run at ~10x real time: 1 MiB of socket buffer (the default) fills in a scheduling
+           stall of the receive thread on a busy 2-core machine; ask for 4 MiB (capped by net.core.rmem_max). -->
+      <SocketReceiveBufferSize max="4MiB"/>
+    </Internal>
     <Discovery>
       <ParticipantIndex>auto</ParticipantIndex>
       <MaxAutoParticipantIndex>31</MaxAutoParticipantIndex>

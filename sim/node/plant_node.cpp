@@ -19,13 +19,20 @@
 namespace mavstack::sim {
 PlantNodeConfig load_plant_node_config(const config::ConfigNode& node) {
   node.reject_unknown_keys({"vehicle", "sim", "sim_file", "mode", "lockstep_timeout_s", "lockstep_retries",
-                            "duration_s", "wait_for_readers", "discovery_timeout_s"});
+                            "duration_s", "wait_for_readers", "wait_for_truth_readers", "discovery_timeout_s"});
   PlantNodeConfig c;
   c.vehicle_file = node.resolve_path(node.read_required<std::string>("vehicle"));
   c.setup = allocation::load_allocation_file(c.vehicle_file, &allocation::process_geometry_registry());
-  node.check(!(node.has("sim") && node.has("sim_file")), "sim_file", "give either sim or sim_file, not both");
-  if (node.has("sim")) c.sim = load_sim_config(node.child("sim"));
-  if (node.has("sim_file")) c.sim = load_sim_file(node.resolve_path(node.read_required<std::string>("sim_file")));
+  // sim_file is the base, sim's keys override it (scenarios and --set change a seed, the wind, a fault).
+  const config::ConfigNode inline_sim =
+      node.has("sim") ? node.child("sim") : config::ConfigNode::load_string("{}", node.file());
+  if (node.has("sim_file")) {
+    const config::ConfigNode file =
+        config::ConfigNode::load_file(node.resolve_path(node.read_required<std::string>("sim_file")));
+    c.sim = load_sim_config(config::ConfigNode::merged(file, inline_sim));
+  } else {
+    c.sim = load_sim_config(inline_sim);
+  }
   std::string mode = "lockstep";
   node.read_optional("mode", &mode);
   node.check(mode == "lockstep" || mode == "realtime", "mode", "expected lockstep or realtime, got '" + mode + "'");
@@ -34,11 +41,13 @@ PlantNodeConfig load_plant_node_config(const config::ConfigNode& node) {
   node.read_optional("lockstep_retries", &c.lockstep_retries);
   node.read_optional("duration_s", &c.duration_s);
   node.read_optional("wait_for_readers", &c.wait_for_readers);
+  node.read_optional("wait_for_truth_readers", &c.wait_for_truth_readers);
   node.read_optional("discovery_timeout_s", &c.discovery_timeout_s);
   node.check(c.lockstep_timeout_s > 0.0, "lockstep_timeout_s", "must be > 0");
   node.check(c.lockstep_retries >= 0, "lockstep_retries", "must be >= 0");
   node.check(c.duration_s >= 0.0, "duration_s", "must be >= 0 (0: until stopped)");
   node.check(c.wait_for_readers >= 0, "wait_for_readers", "must be >= 0");
+  node.check(c.wait_for_truth_readers >= 0, "wait_for_truth_readers", "must be >= 0");
   node.check(c.discovery_timeout_s > 0.0, "discovery_timeout_s", "must be > 0");
   try {
     // Built here so that a vehicle the physics cannot take (e.g. the lumped form) fails at load.
@@ -159,6 +168,11 @@ class PlantNode : public runtime::Component {
     if (config_.wait_for_readers > 0 &&
         !imu_writer_.wait_for_matched(config_.wait_for_readers, config_.discovery_timeout_s)) {
       log::warn(name_, "fewer than " + std::to_string(config_.wait_for_readers) + " imu readers after " +
+                           std::to_string(config_.discovery_timeout_s) + " s; starting anyway");
+    }
+    if (config_.wait_for_truth_readers > 0 &&
+        !truth_writer_.wait_for_matched(config_.wait_for_truth_readers, config_.discovery_timeout_s)) {
+      log::warn(name_, "fewer than " + std::to_string(config_.wait_for_truth_readers) + " ground_truth readers after " +
                            std::to_string(config_.discovery_timeout_s) + " s; starting anyway");
     }
     if (config_.mode == ClockMode::kLockstep && !command_reader_.wait_for_matched(1, config_.discovery_timeout_s)) {

@@ -22,6 +22,7 @@ struct PlantNodeConfig {
   int lockstep_retries{2};             // re-sends before stepping on without an answer (a counted timeout)
   double duration_s{0.0};              // simulated time to run (s); 0: until stopped
   int wait_for_readers{1};             // imu readers to match before the clock starts
+  int wait_for_truth_readers{0};       // ground_truth readers too (scenario runner, recorder: nothing missed)
   double discovery_timeout_s{15.0};    // ... waited at most this long (wall s)
 };
 /// @throws config::ConfigError naming file, line and key.

@@ -24,6 +24,9 @@
 #include "mavstack/msg/status.h"
 #include "mavstack/msg/trajectory.h"
 #include "mavstack/recorder/recorder.hpp"
+#include "mavstack/runtime/deployment.hpp"
+#include "mavstack/sim/sim_config.hpp"
+#include "mavstack/vehicle/vehicle_description.hpp"
 #include "mavstack/trajectory/trajectory_request_config.hpp"
 #include "trajectory_conversions.hpp"
 #include "trajectory_service_conversions.hpp"
@@ -43,18 +46,39 @@ struct Scenario {
   std::string deployment;
   double timeout_s{900.0};
   std::vector<Phase> phases;
+  // Overrides of the deployment's configs; empty: as the deployment has them.
+  std::string vehicle;                   // every component's `vehicle` (absolute path)
+  std::optional<std::uint64_t> seed;     // the plant's noise seed
+  std::string mode;                      // lockstep or realtime
+  std::optional<std::string> sim_yaml;   // laid over the plant's sim config (sensors, wind, faults)
+  std::vector<std::string> sets;         // raw COMPONENT.KEY=VALUE overrides
 };
 
 Scenario load_scenario(const config::ConfigNode& root) {
   root.reject_unknown_keys({"scenario", "phases"});
   const config::ConfigNode head = root.child("scenario");
-  head.reject_unknown_keys({"name", "deployment", "timeout_s"});
+  head.reject_unknown_keys({"name", "deployment", "timeout_s", "vehicle", "seed", "mode", "sim", "set"});
   Scenario s;
   s.name = head.read_required<std::string>("name");
   head.check(!s.name.empty() && s.name.size() <= 64, "name", "must be 1 to 64 characters (FlightPhase.scenario)");
   s.deployment = head.resolve_path(head.read_required<std::string>("deployment"));
   head.read_optional("timeout_s", &s.timeout_s);
   head.check(s.timeout_s > 0.0, "timeout_s", "must be > 0");
+  if (head.has("vehicle")) {
+    s.vehicle = std::filesystem::absolute(head.resolve_path(head.read_required<std::string>("vehicle"))).string();
+    vehicle::load_vehicle_file(s.vehicle);  // a bad vehicle is this file's error, before anything starts
+  }
+  if (head.has("seed")) s.seed = head.read_required<std::uint64_t>("seed");
+  if (head.has("mode")) {
+    s.mode = head.read_required<std::string>("mode");
+    head.check(s.mode == "lockstep" || s.mode == "realtime", "mode", "expected lockstep or realtime, got '" + s.mode + "'");
+  }
+  if (head.has("sim")) {
+    // Validated here, over the defaults, so that its errors name this file and line.
+    sim::load_sim_config(head.child("sim"));
+    s.sim_yaml = head.child("sim").to_flow_yaml();
+  }
+  if (head.has("set")) s.sets = head.read_required<std::vector<std::string>>("set");
   const config::ConfigNode list = root.child("phases");
   if (!list.is_sequence() || list.size() == 0) list.fail("expected a non-empty list of phases");
   for (std::size_t i = 0; i < list.size(); ++i) {
@@ -123,6 +147,43 @@ Eigen::Vector3d reference_at(const Flight& f, std::uint64_t stamp, const Eigen::
   }
   return truth;
 }
+
+// The scenario's overrides as --set texts for `mav launch`, found by component type in the deployment.
+// @throws std::invalid_argument if one applies to nothing (e.g. a seed but no plant), config::ConfigError
+// if the deployment does not load with them.
+std::vector<std::string> deployment_overrides(const Scenario& s, bool recording) {
+  const runtime::Deployment plain = runtime::load_deployment_file(s.deployment, runtime::builtin_registry());
+  std::vector<std::string> sets;
+  bool plant = false;
+  for (const auto& p : plain.processes) {
+    for (const auto& c : p.spec.components) {
+      if (c.type == "plant") {
+        plant = true;
+        // The clock starts once this runner (and the recorder) read ground truth: nothing is missed.
+        sets.push_back(c.name + ".wait_for_truth_readers=" + std::to_string(recording ? 2 : 1));
+        if (s.seed) sets.push_back(c.name + ".sim.seed=" + std::to_string(*s.seed));
+        if (!s.mode.empty()) sets.push_back(c.name + ".mode=" + s.mode);
+        if (s.sim_yaml) sets.push_back(c.name + ".sim=" + *s.sim_yaml);
+      }
+      // Lockstep: the rate loop answers each command with its IMU sample; real time: it runs on every sample.
+      if (c.type == "rate_controller" && !s.mode.empty()) {
+        sets.push_back(c.name + ".trigger=" + std::string(s.mode == "lockstep" ? "command" : "imu"));
+      }
+    }
+  }
+  if (!plant && (s.seed || !s.mode.empty() || s.sim_yaml)) {
+    throw std::invalid_argument("scenario sets seed, mode or sim, but " + s.deployment + " has no plant");
+  }
+  if (!s.vehicle.empty()) sets.push_back("*.vehicle=" + s.vehicle);
+  sets.insert(sets.end(), s.sets.begin(), s.sets.end());
+  std::vector<runtime::ConfigOverride> overrides;
+  for (const auto& t : sets) overrides.push_back(runtime::parse_override(t));
+  const runtime::Deployment d = runtime::load_deployment_file(s.deployment, runtime::builtin_registry(), overrides);
+  std::vector<const runtime::ProcessSpec*> specs;
+  for (const auto& p : d.processes) specs.push_back(&p.spec);
+  runtime::check_overrides_applied(overrides, specs);
+  return sets;
+}
 }  // namespace
 
 int run_fly(const std::vector<std::string>& in, const std::atomic<bool>& stop) {
@@ -152,6 +213,16 @@ int run_fly(const std::vector<std::string>& in, const std::atomic<bool>& stop) {
     return kExitConfig;
   }
   if (!deploy_override.empty()) scenario.deployment = deploy_override;
+  std::vector<std::string> sets;
+  try {
+    sets = deployment_overrides(scenario, !record_path.empty());
+  } catch (const config::ConfigError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return kExitConfig;
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "mav fly: %s: %s\n", args[0].c_str(), e.what());
+    return kExitConfig;
+  }
   const int domain = domain_text.empty() ? dds::default_domain_id() : std::stoi(domain_text);
 
   Flight flight;
@@ -213,8 +284,15 @@ int run_fly(const std::vector<std::string>& in, const std::atomic<bool>& stop) {
   const pid_t launcher = fork();
   if (launcher == 0) {
     setpgid(0, 0);
-    const std::string d = std::to_string(domain);
-    execl("/proc/self/exe", "mav", "launch", scenario.deployment.c_str(), "--domain", d.c_str(), static_cast<char*>(nullptr));
+    std::vector<std::string> argv{"mav", "launch", scenario.deployment, "--domain", std::to_string(domain)};
+    for (const auto& t : sets) {
+      argv.push_back("--set");
+      argv.push_back(t);
+    }
+    std::vector<char*> cargv;
+    for (auto& a : argv) cargv.push_back(a.data());
+    cargv.push_back(nullptr);
+    execv("/proc/self/exe", cargv.data());
     _exit(127);
   }
   const auto wall_end = std::chrono::steady_clock::now() + std::chrono::duration<double>(scenario.timeout_s);

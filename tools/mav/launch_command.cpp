@@ -39,7 +39,17 @@ pid_t spawn_process(const runtime::DeployedProcess& p, int domain) {
   if (pid == 0) {
     setpgid(0, 0);  // a terminal's Ctrl-C reaches the launcher, which forwards it once
     const std::string d = std::to_string(domain);
-    execl("/proc/self/exe", "mav", "run", p.file.c_str(), "--domain", d.c_str(), static_cast<char*>(nullptr));
+    std::vector<std::string> argv{"mav", "run", p.file, "--domain", d};
+    for (const auto& c : p.spec.components) {
+      for (const auto& o : c.overrides) {  // each process gets the overrides of its own components
+        argv.push_back("--set");
+        argv.push_back(o);
+      }
+    }
+    std::vector<char*> cargv;
+    for (auto& a : argv) cargv.push_back(a.data());
+    cargv.push_back(nullptr);
+    execv("/proc/self/exe", cargv.data());
     std::perror("execl");
     _exit(127);
   }
@@ -56,23 +66,39 @@ std::string exit_text(int status) {
 int run_launch(const std::vector<std::string>& in, const std::atomic<bool>& stop) {
   std::vector<std::string> args = in;
   std::string host, domain_text;
+  std::vector<runtime::ConfigOverride> overrides;
   for (std::size_t i = 0; i + 1 < args.size();) {
-    if (args[i] == "--host" || args[i] == "--domain") {
-      (args[i] == "--host" ? host : domain_text) = args[i + 1];
+    if (args[i] == "--host" || args[i] == "--domain" || args[i] == "--set") {
+      if (args[i] == "--set") {
+        try {
+          overrides.push_back(runtime::parse_override(args[i + 1]));
+        } catch (const std::invalid_argument& e) {
+          std::fprintf(stderr, "mav launch: %s\n", e.what());
+          return kExitConfig;
+        }
+      } else {
+        (args[i] == "--host" ? host : domain_text) = args[i + 1];
+      }
       args.erase(args.begin() + static_cast<long>(i), args.begin() + static_cast<long>(i) + 2);
     } else {
       ++i;
     }
   }
   if (args.size() != 1) {
-    std::fprintf(stderr, "usage: mav launch DEPLOY.yaml [--host NAME] [--domain N]\n");
+    std::fprintf(stderr, "usage: mav launch DEPLOY.yaml [--host NAME] [--domain N] [--set COMPONENT.KEY=VALUE ...]\n");
     return kExitConfig;
   }
   runtime::Deployment deployment;
   try {
-    deployment = runtime::load_deployment_file(args[0], runtime::builtin_registry());
+    deployment = runtime::load_deployment_file(args[0], runtime::builtin_registry(), overrides);
+    std::vector<const runtime::ProcessSpec*> specs;
+    for (const auto& p : deployment.processes) specs.push_back(&p.spec);
+    runtime::check_overrides_applied(overrides, specs);
   } catch (const config::ConfigError& e) {
     std::fprintf(stderr, "%s\n", e.what());
+    return kExitConfig;
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "mav launch: %s\n", e.what());
     return kExitConfig;
   }
   int domain = deployment.domain_id >= 0 ? deployment.domain_id : dds::default_domain_id();

@@ -73,8 +73,9 @@ dds_qos_t* reader_qos(const dds::TopicInfo& topic) {
     dds_qset_reliability(q, DDS_RELIABILITY_BEST_EFFORT, 0);
   }
   dds_qset_durability(q, transient_local ? DDS_DURABILITY_TRANSIENT_LOCAL : DDS_DURABILITY_VOLATILE);
-  // Deep enough that a scheduling hiccup of the recorder thread does not drop 1 kHz samples.
-  dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1000);
+  // Deep enough that a scheduling stall of the recorder thread drops nothing: lockstep flights publish
+  // 1 kHz topics at ~10 kHz, and 10000 samples are a second of that.
+  dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 10000);
   return q;
 }
 }  // namespace

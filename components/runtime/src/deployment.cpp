@@ -6,7 +6,8 @@
 #include "mavstack/config/config_node.hpp"
 
 namespace mavstack::runtime {
-Deployment load_deployment(const config::ConfigNode& root, const ComponentRegistry& registry) {
+Deployment load_deployment(const config::ConfigNode& root, const ComponentRegistry& registry,
+                           const std::vector<ConfigOverride>& overrides) {
   root.reject_unknown_keys({"deployment", "processes"});
   Deployment d;
   d.file = root.file();
@@ -38,14 +39,15 @@ Deployment load_deployment(const config::ConfigNode& root, const ComponentRegist
     p.check(start == "immediately" || start == "after_discovery", "start",
             "expected immediately or after_discovery, got '" + start + "'");
     dp.start = start == "immediately" ? StartOrder::kImmediately : StartOrder::kAfterDiscovery;
-    dp.spec = load_process_file(dp.file, registry);
+    dp.spec = load_process_file(dp.file, registry, overrides);
     p.check(names.insert(dp.spec.name).second, "file", "process name '" + dp.spec.name + "' is used twice");
     d.processes.push_back(std::move(dp));
   }
   return d;
 }
 
-Deployment load_deployment_file(const std::string& path, const ComponentRegistry& registry) {
-  return load_deployment(config::ConfigNode::load_file(path), registry);
+Deployment load_deployment_file(const std::string& path, const ComponentRegistry& registry,
+                                const std::vector<ConfigOverride>& overrides) {
+  return load_deployment(config::ConfigNode::load_file(path), registry, overrides);
 }
 }  // namespace mavstack::runtime

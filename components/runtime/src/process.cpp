@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <set>
@@ -31,7 +32,80 @@ bool is_identifier(const std::string& s) {
 }
 }  // namespace
 
-ProcessSpec load_process_spec(const config::ConfigNode& root, const ComponentRegistry& registry) {
+ConfigOverride parse_override(const std::string& text) {
+  const auto eq = text.find('=');
+  const auto bad = [&](const std::string& why) {
+    return std::invalid_argument("--set " + text + ": " + why + " (expected COMPONENT.KEY[.KEY...]=VALUE)");
+  };
+  if (eq == std::string::npos) throw bad("no '='");
+  ConfigOverride o;
+  o.text = text;
+  o.value = text.substr(eq + 1);
+  std::vector<std::string> parts;
+  std::string path = text.substr(0, eq);
+  for (std::size_t start = 0;;) {
+    const auto dot = path.find('.', start);
+    parts.push_back(path.substr(start, dot - start));
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  if (parts.size() < 2) throw bad("no key after the component name");
+  for (const auto& p : parts) {
+    if (p.empty() || !(p == "*" || is_identifier(p))) throw bad("'" + p + "' is not a name");
+  }
+  if (o.value.empty()) throw bad("empty value");
+  o.component = parts.front();
+  o.keys.assign(parts.begin() + 1, parts.end());
+  return o;
+}
+
+namespace {
+// ConfigNode is not assignable: one merge per recursion level, in the overrides' order.
+config::ConfigNode apply_overrides_from(const config::ConfigNode& config, const std::string& name,
+                                        const std::vector<ConfigOverride>& overrides, std::size_t first,
+                                        std::vector<std::string>* applied) {
+  for (std::size_t i = first; i < overrides.size(); ++i) {
+    const ConfigOverride& o = overrides[i];
+    if (o.component != name && !(o.component == "*" && config.has(o.keys.front()))) continue;
+    // Block YAML, one level per key: VALUE is parsed exactly as it would be in a config file.
+    std::string yaml;
+    for (std::size_t k = 0; k < o.keys.size(); ++k) {
+      yaml += std::string(2 * k, ' ') + o.keys[k] + ":" + (k + 1 < o.keys.size() ? "\n" : " " + o.value + "\n");
+    }
+    if (applied) applied->push_back(o.text);
+    return apply_overrides_from(config::ConfigNode::merged(config, config::ConfigNode::load_string(yaml, "--set " + o.text)),
+                                name, overrides, i + 1, applied);
+  }
+  return config;
+}
+}  // namespace
+
+config::ConfigNode apply_overrides(const config::ConfigNode& config, const std::string& name,
+                                   const std::vector<ConfigOverride>& overrides, std::vector<std::string>* applied) {
+  return apply_overrides_from(config, name, overrides, 0, applied);
+}
+
+void check_overrides_applied(const std::vector<ConfigOverride>& overrides, const std::vector<const ProcessSpec*>& specs) {
+  std::vector<std::string> names;
+  for (const ConfigOverride& o : overrides) {
+    bool used = false;
+    for (const ProcessSpec* s : specs) {
+      for (const ComponentSpec& c : s->components) {
+        used = used || std::find(c.overrides.begin(), c.overrides.end(), o.text) != c.overrides.end();
+        if (names.size() < 64) names.push_back(c.name);
+      }
+    }
+    if (!used) {
+      throw std::invalid_argument("--set " + o.text + ": " +
+                                  (o.component == "*" ? "no component has the key '" + o.keys.front() + "'"
+                                                      : "no component named '" + o.component + "' (components: " +
+                                                            join(names) + ")"));
+    }
+  }
+}
+
+ProcessSpec load_process_spec(const config::ConfigNode& root, const ComponentRegistry& registry,
+                              const std::vector<ConfigOverride>& overrides) {
   ProcessSpec spec;
   spec.file = root.file();
   root.reject_unknown_keys({"process", "components"});
@@ -63,21 +137,19 @@ ProcessSpec load_process_spec(const config::ConfigNode& root, const ComponentReg
     c.check(cs.entry != nullptr, "type",
             "unknown component type '" + cs.type + "' (known: " + join(registry.types()) + ")");
     c.check(!(c.has("config") && c.has("config_file")), "config_file", "give either config or config_file, not both");
-    if (c.has("config_file")) {
-      const std::string path = root.resolve_path(c.read_required<std::string>("config_file"));
-      cs.config = cs.entry->load(config::ConfigNode::load_file(path));
-    } else if (c.has("config")) {
-      cs.config = cs.entry->load(c.child("config"));
-    } else {
-      cs.config = cs.entry->load(config::ConfigNode::load_string("{}", root.file() + " (" + cs.name + " defaults)"));
-    }
+    const config::ConfigNode base =
+        c.has("config_file") ? config::ConfigNode::load_file(root.resolve_path(c.read_required<std::string>("config_file")))
+        : c.has("config")    ? c.child("config")
+                             : config::ConfigNode::load_string("{}", root.file() + " (" + cs.name + " defaults)");
+    cs.config = cs.entry->load(overrides.empty() ? base : apply_overrides(base, cs.name, overrides, &cs.overrides));
     spec.components.push_back(std::move(cs));
   }
   return spec;
 }
 
-ProcessSpec load_process_file(const std::string& path, const ComponentRegistry& registry) {
-  return load_process_spec(config::ConfigNode::load_file(path), registry);
+ProcessSpec load_process_file(const std::string& path, const ComponentRegistry& registry,
+                              const std::vector<ConfigOverride>& overrides) {
+  return load_process_spec(config::ConfigNode::load_file(path), registry, overrides);
 }
 
 namespace {

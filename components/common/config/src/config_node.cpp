@@ -235,6 +235,74 @@ ConfigNode ConfigNode::load_string(const std::string& text, const std::string& n
   return parse(text, name);
 }
 
+namespace {
+// A new map holding base's entries and overlay's over them; untouched subtrees are shared, not copied,
+// so they keep their identity (and with it the name of the text they came from).
+YAML::Node merge_maps(const YAML::Node& base, const YAML::Node& overlay) {
+  YAML::Node out(YAML::NodeType::Map);
+  if (base.IsMap()) {
+    for (auto it = base.begin(); it != base.end(); ++it) {
+      const YAML::Node over = overlay[it->first.Scalar()];
+      if (!over) {
+        out[it->first.Scalar()] = it->second;
+      } else if (over.IsMap() && it->second.IsMap()) {
+        out[it->first.Scalar()] = merge_maps(it->second, over);
+      } else {
+        out[it->first.Scalar()] = over;
+      }
+    }
+  }
+  for (auto it = overlay.begin(); it != overlay.end(); ++it) {
+    if (!(base.IsMap() && base[it->first.Scalar()])) out[it->first.Scalar()] = it->second;
+  }
+  return out;
+}
+
+void collect_overlay_roots(const YAML::Node& merged, const YAML::Node& overlay, std::vector<YAML::Node>* roots) {
+  for (auto it = merged.begin(); it != merged.end(); ++it) {
+    const YAML::Node over = overlay[it->first.Scalar()];
+    if (!over) continue;
+    if (it->second.is(over)) {
+      roots->push_back(it->second);
+    } else if (it->second.IsMap() && over.IsMap()) {
+      collect_overlay_roots(it->second, over, roots);
+    }
+  }
+}
+}  // namespace
+
+ConfigNode ConfigNode::merged(const ConfigNode& base, const ConfigNode& overlay) {
+  if (!base.is_map() && !base.is_null()) base.fail("expected a map to apply settings to, got " + describe(base.node_));
+  if (!overlay.is_map() && !overlay.is_null()) overlay.fail("expected a map, got " + describe(overlay.node_));
+  const YAML::Node tree = overlay.is_null() ? YAML::Node(base.node_) : merge_maps(base.node_, overlay.node_);
+  ConfigNode out(tree, base.file_, base.path_, base.node_.Mark());
+  auto grafts = std::make_shared<Grafts>();
+  if (base.grafts_) *grafts = *base.grafts_;
+  if (overlay.grafts_) grafts->insert(grafts->end(), overlay.grafts_->begin(), overlay.grafts_->end());
+  if (overlay.is_map()) {
+    std::vector<YAML::Node> roots;
+    collect_overlay_roots(tree, overlay.node_, &roots);
+    for (const YAML::Node& r : roots) grafts->emplace_back(r, overlay.file_of(r));
+  }
+  out.grafts_ = std::move(grafts);
+  return out;
+}
+
+const std::string& ConfigNode::file_of(const YAML::Node& node) const {
+  if (grafts_) {
+    for (const auto& [n, file] : *grafts_) {
+      if (n.is(node)) return file;
+    }
+  }
+  return file_;
+}
+
+ConfigNode ConfigNode::derived(const YAML::Node& node, std::string path, YAML::Mark mark) const {
+  ConfigNode out(node, file_of(node), std::move(path), mark);
+  out.grafts_ = grafts_;
+  return out;
+}
+
 void ConfigNode::check_unique_keys() const {
   if (node_.IsMap()) {
     std::map<std::string, int> first_line;
@@ -260,6 +328,12 @@ void ConfigNode::check_unique_keys() const {
   }
 }
 
+std::string ConfigNode::to_flow_yaml() const {
+  YAML::Emitter out;
+  out << YAML::Flow << node_;
+  return out.c_str();
+}
+
 bool ConfigNode::is_map() const { return node_.IsMap(); }
 bool ConfigNode::is_sequence() const { return node_.IsSequence(); }
 bool ConfigNode::is_scalar() const { return node_.IsScalar(); }
@@ -283,7 +357,7 @@ ConfigNode ConfigNode::child(const std::string& key) const {
   }
   // An empty value's mark points at the next token, possibly lines below; the key is exact.
   const YAML::Mark mark = entry->second.IsNull() ? entry->first.Mark() : entry->second.Mark();
-  return ConfigNode(entry->second, file_, join(path_, key), mark);
+  return derived(entry->second, join(path_, key), mark);
 }
 
 ConfigNode ConfigNode::at(std::size_t i) const {
@@ -295,7 +369,7 @@ ConfigNode ConfigNode::at(std::size_t i) const {
          std::to_string(node_.size()));
   }
   const YAML::Node element = node_[i];
-  return ConfigNode(element, file_, path_ + '[' + std::to_string(i) + ']', element.Mark());
+  return derived(element, path_ + '[' + std::to_string(i) + ']', element.Mark());
 }
 
 std::vector<std::string> ConfigNode::keys() const {
@@ -322,8 +396,9 @@ void ConfigNode::reject_unknown_keys(std::initializer_list<std::string_view> kno
     for (const std::string_view name : known) {
       list += (list.empty() ? "" : ", ") + std::string(name);
     }
-    const YAML::Mark mark = it->first.Mark();
-    throw ConfigError(file_, one_based(mark.line), one_based(mark.column), path_,
+    // A merged map's keys are new nodes without a position: the value's is on the same line.
+    const YAML::Mark mark = it->first.Mark().is_null() ? it->second.Mark() : it->first.Mark();
+    throw ConfigError(file_of(it->second), one_based(mark.line), one_based(mark.column), path_,
                       "unknown key '" + key + "' (known: " + (list.empty() ? "none" : list) + ")");
   }
 }

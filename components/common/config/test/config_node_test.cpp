@@ -317,5 +317,46 @@ TEST(ConfigNodeResolvePath, RelativeToTheFileAbsoluteKept) {
   EXPECT_EQ(node.child("a").resolve_path("q.xml"), "/deploy/processes/q.xml");
   EXPECT_EQ(node.resolve_path(""), "");
 }
+
+// Overlay values replace, maps merge key by key, and each value still names the text it came from in
+// errors and resolves its paths against it.
+TEST(ConfigNodeMerged, OverlayWinsAndKeepsItsOrigin) {
+  const ConfigNode base = ConfigNode::load_string("seed: 1\nwind:\n  mean: [0, 0, 0]\n  gusts: {enabled: false}\n"
+                                                  "vehicle: ../v.yaml\n", "/deploy/sim/base.yaml");
+  const ConfigNode over = ConfigNode::load_string("wind:\n  gusts: {enabled: tru}\nseed: 7\nextra: x\n",
+                                                  "/cli/--set");
+  const ConfigNode m = ConfigNode::merged(base, over);
+  EXPECT_EQ(m.read_required<int>("seed"), 7);
+  EXPECT_EQ(m.child("wind").read_required<Eigen::Vector3d>("mean"), Eigen::Vector3d::Zero());  // kept from base
+  EXPECT_EQ(m.child("wind").child("mean").file(), "/deploy/sim/base.yaml");
+  EXPECT_EQ(m.child("wind").child("mean").line(), 3);
+  EXPECT_EQ(m.resolve_path(m.read_required<std::string>("vehicle")), "/deploy/v.yaml");
+  EXPECT_EQ(m.child("extra").resolve_path("q.yaml"), "/cli/q.yaml");
+  try {
+    m.child("wind").child("gusts").read_required<bool>("enabled");
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.file(), "/cli/--set");
+    EXPECT_EQ(e.line(), 2);
+    EXPECT_EQ(e.key_path(), "wind.gusts.enabled");
+  }
+  try {
+    m.reject_unknown_keys({"seed", "wind", "vehicle"});
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.file(), "/cli/--set");
+    EXPECT_EQ(e.line(), 4);
+  }
+  // The base is not changed, and merging onto a merged node keeps the first overlay's origin.
+  EXPECT_EQ(base.read_required<int>("seed"), 1);
+  const ConfigNode again = ConfigNode::merged(m, ConfigNode::load_string("seed: 9", "/other"));
+  EXPECT_EQ(again.child("extra").file(), "/cli/--set");
+  EXPECT_EQ(again.child("seed").file(), "/other");
+  EXPECT_THROW(ConfigNode::merged(ConfigNode::load_string("[1, 2]", "l.yaml"), over), ConfigError);
+  // Flow YAML round-trips: what a scenario passes on as a --set value reads back the same.
+  const ConfigNode flow = ConfigNode::load_string(m.child("wind").to_flow_yaml(), "flow");
+  EXPECT_EQ(flow.read_required<Eigen::Vector3d>("mean"), Eigen::Vector3d::Zero());
+  EXPECT_EQ(flow.child("gusts").read_required<std::string>("enabled"), "tru");
+}
 }  // namespace
 }  // namespace mavstack::config

@@ -31,6 +31,10 @@ struct Deployment {
 };
 
 /// @throws config::ConfigError naming file, line and key (also for errors inside the process files).
-Deployment load_deployment(const config::ConfigNode& root, const ComponentRegistry& registry);
-Deployment load_deployment_file(const std::string& path, const ComponentRegistry& registry);
+/// `overrides` are applied to the components they name (see ConfigOverride); check_overrides_applied()
+/// tells whether each found one.
+Deployment load_deployment(const config::ConfigNode& root, const ComponentRegistry& registry,
+                           const std::vector<ConfigOverride>& overrides = {});
+Deployment load_deployment_file(const std::string& path, const ComponentRegistry& registry,
+                                const std::vector<ConfigOverride>& overrides = {});
 }  // namespace mavstack::runtime

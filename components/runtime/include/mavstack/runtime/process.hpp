@@ -6,14 +6,31 @@
 #include <string>
 #include <vector>
 
+#include "mavstack/config/config_node.hpp"
 #include "mavstack/runtime/component.hpp"
 
 namespace mavstack::runtime {
+/// One `--set COMPONENT.KEY.PATH=VALUE` (as in `mav run`, `mav launch`, scenario files): VALUE is YAML
+/// (a scalar, [a, list] or {a: map}) laid over the component's config at KEY.PATH, before validation.
+/// COMPONENT `*` means every component whose config has the first key.
+struct ConfigOverride {
+  std::string component;
+  std::vector<std::string> keys;
+  std::string value;
+  std::string text;  // as given: errors in VALUE name it as their source
+};
+/// @throws std::invalid_argument (naming the text) unless it is COMPONENT.KEY[.KEY...]=VALUE.
+ConfigOverride parse_override(const std::string& text);
+/// The overrides that apply to component `name` whose config is `config`, laid over it in order.
+config::ConfigNode apply_overrides(const config::ConfigNode& config, const std::string& name,
+                                   const std::vector<ConfigOverride>& overrides, std::vector<std::string>* applied);
+
 struct ComponentSpec {
   std::string name;  // instance name, unique in the process
   std::string type;  // registry type
   std::shared_ptr<const void> config;  // validated, type-specific
   const ComponentRegistry::Entry* entry{nullptr};
+  std::vector<std::string> overrides;  // texts of the ConfigOverrides applied to it
 };
 
 struct ProcessSpec {
@@ -28,8 +45,12 @@ struct ProcessSpec {
 };
 
 /// @throws config::ConfigError naming file, line and key path.
-ProcessSpec load_process_spec(const config::ConfigNode& root, const ComponentRegistry& registry);
-ProcessSpec load_process_file(const std::string& path, const ComponentRegistry& registry);
+ProcessSpec load_process_spec(const config::ConfigNode& root, const ComponentRegistry& registry,
+                              const std::vector<ConfigOverride>& overrides = {});
+ProcessSpec load_process_file(const std::string& path, const ComponentRegistry& registry,
+                              const std::vector<ConfigOverride>& overrides = {});
+/// @throws std::invalid_argument naming the first override that applied to no component of `specs`.
+void check_overrides_applied(const std::vector<ConfigOverride>& overrides, const std::vector<const ProcessSpec*>& specs);
 
 struct ComponentReport {
   std::string name;

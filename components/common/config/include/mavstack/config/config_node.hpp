@@ -2,9 +2,11 @@
 
 #include <cstddef>
 #include <initializer_list>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <yaml-cpp/node/node.h>
@@ -44,11 +46,20 @@ class ConfigNode {
   static ConfigNode load_file(const std::string& path);
   /// Same as load_file for in-memory text; `name` stands in for the file name in errors.
   static ConfigNode load_string(const std::string& text, const std::string& name);
+  /// `overlay` laid over `base` (both maps, or null for empty): keys of overlay replace those of base,
+  /// maps are merged key by key. Every node remembers the text it came from, so errors and
+  /// resolve_path() name the overlay's source for its values and the base file for the rest.
+  /// @throws ConfigError at the first of the two that is neither a map nor null.
+  static ConfigNode merged(const ConfigNode& base, const ConfigNode& overlay);
+
 
   const std::string& file() const { return file_; }
   const std::string& key_path() const { return path_; }  // empty at the root
   int line() const { return line_; }                     // 1-based; 0 if unknown
   int column() const { return column_; }                 // 1-based; 0 if unknown
+
+  /// This node as one line of flow-style YAML (`{a: 1, b: [2, 3]}`), e.g. to pass on as a --set value.
+  std::string to_flow_yaml() const;
 
   bool is_map() const;
   bool is_sequence() const;
@@ -102,15 +113,21 @@ class ConfigNode {
   template <class T>
   struct Reader;  // one specialization per type supported by as<T>(), defined in the .cpp
 
+  // Nodes of a merged tree that came from another text than file_, with that text's name.
+  using Grafts = std::vector<std::pair<YAML::Node, std::string>>;
+
   ConfigNode(YAML::Node node, std::string file, std::string path, YAML::Mark mark);
   static ConfigNode parse(const std::string& text, const std::string& name);
   void check_unique_keys() const;  // recursive
+  ConfigNode derived(const YAML::Node& node, std::string path, YAML::Mark mark) const;
+  const std::string& file_of(const YAML::Node& node) const;
 
   const YAML::Node node_;
   std::string file_;
   std::string path_;
   int line_;
   int column_;
+  std::shared_ptr<const Grafts> grafts_;
 };
 
 }  // namespace mavstack::config
