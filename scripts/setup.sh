@@ -15,9 +15,11 @@ case $mode in
     cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMAVSTACK_WERROR=OFF
     cmake --build "$build" -j "$jobs"
     # The main job: the paper's experiments flown by the whole stack against the simulator, one process
-    # per component, lockstep; prints per phase the tracking error of ground truth against the reference
-    # and leaves the recording (MCAP, opens in Foxglove) in build/paper.mcap.
-    exec "$build/bin/mav" fly "$root/deploy/scenarios/paper.yaml" --record "$build/paper.mcap"
+    # per component, lockstep; prints per phase the tracking error of ground truth against the reference,
+    # leaves the recording (MCAP, opens in Foxglove) in build/paper.mcap and the flight report computed
+    # from that recording alone (tables, plots, index.html) in build/paper_report/.
+    "$build/bin/mav" fly "$root/deploy/scenarios/paper.yaml" --record "$build/paper.mcap"
+    exec "$build/bin/mav" report "$build/paper.mcap" --out "$build/paper_report"
     ;;
   test)
     cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMAVSTACK_WERROR=ON

@@ -108,10 +108,42 @@ add_test(NAME fly_paper_composed
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/flight/check_fly.py ${mav}
           ${MAVSTACK_SOURCE_DIR}/deploy/scenarios/paper.yaml 96
           --deploy ${MAVSTACK_SOURCE_DIR}/deploy/deployments/sim_composed.yaml ${paper_bounds})
-add_test(NAME fly_paper_multi_process
-  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/flight/check_fly.py ${mav}
-          ${MAVSTACK_SOURCE_DIR}/deploy/scenarios/paper.yaml 97 ${paper_bounds})
-set_tests_properties(fly_paper_composed fly_paper_multi_process PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+# One process per component, recorded, and asserted on the recording alone (`mav report`): the same
+# bounds, plus every topic at its nominal rate and complete, no sequence gaps on reliable topics, and the
+# estimator's error inside its 3-sigma bound 99 % of the time.
+add_test(NAME fly_paper_multi_process_recorded
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/flight/check_recording.py ${mav}
+          ${MAVSTACK_SOURCE_DIR}/deploy/scenarios/paper.yaml 97 ${CMAKE_CURRENT_BINARY_DIR}/paper_multi_process
+          ${paper_bounds})
+set_tests_properties(fly_paper_composed fly_paper_multi_process_recorded PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+
+# Scenario overrides reach the plant (the recorded wind is the scenario's), and the stack holds the paper's
+# hover bound in a 2 m/s wind.
+add_test(NAME fly_scenario_overrides_wind
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/flight/check_overrides.py ${mav}
+          ${CMAKE_CURRENT_SOURCE_DIR}/flight/windy_hover.yaml 103 ${CMAKE_CURRENT_BINARY_DIR}/windy_hover.mcap)
+set_tests_properties(fly_scenario_overrides_wind PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+
+# The same lockstep scenario composed in one process and one process per component is the same flight
+# (tests/flight/check_same_lockstep.py says how close and why not closer).
+add_test(NAME fly_composed_equals_multi_process
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/flight/check_same_lockstep.py ${mav}
+          ${CMAKE_CURRENT_SOURCE_DIR}/flight/short_lockstep.yaml 104 ${CMAKE_CURRENT_BINARY_DIR}
+          ${MAVSTACK_SOURCE_DIR}/deploy/deployments/sim_composed.yaml
+          ${MAVSTACK_SOURCE_DIR}/deploy/deployments/sim_multi_process.yaml)
+set_tests_properties(fly_composed_equals_multi_process PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+
+# --set errors name the override as the source, with the key path, and exit 2 before anything starts.
+set(plant_process ${MAVSTACK_SOURCE_DIR}/deploy/processes/stack/plant.yaml)
+add_test(NAME config_error.set_bad_value
+  COMMAND ${expect} 2 "--set plant.sim.seed=abc:2:9: seed: expected an integer, got 'abc'"
+          -- ${mav} run ${plant_process} --set plant.sim.seed=abc)
+add_test(NAME config_error.set_unknown_key
+  COMMAND ${expect} 2 "--set plant.sim.wind.meen=1:3:11: wind: unknown key 'meen' (known: mean, gusts)"
+          -- ${mav} run ${plant_process} --set plant.sim.wind.meen=1)
+add_test(NAME config_error.set_unknown_component
+  COMMAND ${expect} 2 "mav launch: --set plnt.mode=realtime: no component named 'plnt' (components: estimator, ..."
+          -- ${mav} launch ${MAVSTACK_SOURCE_DIR}/deploy/deployments/sim_multi_process.yaml --set plnt.mode=realtime)
 
 # The estimator node over DDS: initialization and reset on request.
 add_executable(estimator_node_test estimation/estimator_node_test.cpp)
@@ -142,3 +174,38 @@ gtest_discover_tests(sysid_node_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 180
 foreach(t control_nodes_test estimator_node_test trajectory_service_test sysid_node_test)
   target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 endforeach()
+
+# mav replay: argument and recording errors exit 2 naming the problem before any DDS entity exists; a
+# recording replays (smoke); the estimator re-run on a replayed flight reproduces the recorded states.
+set(replay_fixture ${CMAKE_CURRENT_BINARY_DIR}/replay_fixture.mcap)
+add_test(NAME replay_cli.fixture COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/replay/make_fixture.py ${replay_fixture})
+set_tests_properties(replay_cli.fixture PROPERTIES FIXTURES_SETUP replay_fixture)
+function(replay_cli_test name expected)
+  add_test(NAME replay_cli.${name} COMMAND ${expect} 2 "${expected}" -- ${mav} replay ${ARGN})
+  set_tests_properties(replay_cli.${name} PROPERTIES FIXTURES_REQUIRED replay_fixture)
+endfunction()
+replay_cli_test(missing_file "mav replay: ${bad}/no_such.mcap: No such file or directory" ${bad}/no_such.mcap)
+replay_cli_test(not_mcap "mav replay: ${bad}/nan_rate.yaml: not an MCAP file" ${bad}/nan_rate.yaml)
+replay_cli_test(unknown_topic "mav replay: --topics: unknown topic 'imu_raw' (known: imu, pose, rotor_speeds, ..."
+  ${replay_fixture} --topics imu,imu_raw)
+replay_cli_test(topic_not_recorded "mav replay: topic 'pose' is not in the recording (recorded: imu)"
+  ${replay_fixture} --topics pose)
+replay_cli_test(unknown_schema_skipped
+  "mav replay: warning: skipping channel 'other/thing': schema 'other::Thing' is not a mavstack type"
+  ${replay_fixture} --topics pose)
+replay_cli_test(negative_rate "mav replay: --rate: expected a number >= 0 (0: as fast as possible), got '-1'"
+  ${replay_fixture} --rate -1)
+replay_cli_test(rate_not_a_number "mav replay: --rate: expected a number >= 0 (0: as fast as possible), got 'fast'"
+  ${replay_fixture} --rate fast)
+add_test(NAME replay_cli.smoke COMMAND ${mav} replay ${replay_fixture} --rate 0 --wait-readers 0 --domain 144)
+set_tests_properties(replay_cli.smoke PROPERTIES FIXTURES_REQUIRED replay_fixture TIMEOUT 30
+  PASS_REGULAR_EXPRESSION "imu +mavstack/imu +2 sent")
+add_test(NAME replay_estimator COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/replay/replay_estimator.sh ${mav} 142 143)
+# A real-time flight and a timed replay: alone, so that a loaded machine does not starve them.
+set_tests_properties(replay_estimator PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+
+# `mav report` on a recorded flight: plots, index.html, per-phase RMS equal to `mav fly --json`, exit 3
+# without gnuplot, exit 2 for unreadable input, a truncated recording analysed up to the cut.
+add_test(NAME mav_report_flight
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report/report_flight.sh ${mav} ${MAVSTACK_SOURCE_DIR} 131)
+set_tests_properties(mav_report_flight PROPERTIES TIMEOUT 300)

@@ -18,7 +18,8 @@ TypeEntry make_entry(const char* name, const char* family) {
   return TypeEntry{
       name, family, []() -> eprosima::fastdds::dds::TopicDataType* { return new PubSub(); },
       [](const void* s) -> const StampHeader& { return static_cast<const T*>(s)->header(); },
-      [](void* s) -> StampHeader& { return static_cast<T*>(s)->header(); }};
+      [](void* s) -> StampHeader& { return static_cast<T*>(s)->header(); },
+      []() -> void* { return new T(); }, [](void* s) { delete static_cast<T*>(s); }};
 }
 }  // namespace
 

@@ -229,8 +229,9 @@ TEST(ControlNodes, RateControllerAppliesGainsToBiasCorrectedRates) {
   EXPECT_EQ(o.w_dot_cmd_B()[1], 18.0 * (2.0 - (-0.25 - 0.25)));
   EXPECT_EQ(o.w_dot_cmd_B()[2], 8.0 * (-1.0 - (1.0 + 0.5)));
 }
-// Command trigger (lockstep): the output answers the command with the IMU sample of the command's stamp,
-// not with a newer one that arrived meanwhile.
+
+// Command trigger (lockstep): the output answers the command with the IMU sample and the state of the
+// command's stamp, not with a newer sample that arrived meanwhile.
 TEST(ControlNodes, RateControllerCommandTriggerUsesTheAnsweredImuSample) {
   constexpr int kDomain = 70;
   HostedProcess node("process: {name: rct, domain_id: 70}\n"
@@ -241,7 +242,9 @@ TEST(ControlNodes, RateControllerCommandTriggerUsesTheAnsweredImuSample) {
                                               [&](const msg::AngularAccelThrust& o, const dds::SampleInfo&) { outputs.put(o); });
   dds::Writer<msg::ImuSample> imu_writer(p, "imu");
   dds::Writer<msg::RateThrustCommand> cmd_writer(p, "rate_thrust_command");
+  dds::Writer<msg::VehicleState> state_writer(p, "vehicle_state");  // the state the command answers (zero bias)
   ASSERT_TRUE(imu_writer.wait_for_matched(1, kTimeoutS));
+  ASSERT_TRUE(state_writer.wait_for_matched(1, kTimeoutS));
   ASSERT_TRUE(cmd_writer.wait_for_matched(1, kTimeoutS));
   ASSERT_TRUE(reader.wait_for_matched(1, kTimeoutS));
   const rate_control::RateControllerConfig defaults;
@@ -258,6 +261,9 @@ TEST(ControlNodes, RateControllerCommandTriggerUsesTheAnsweredImuSample) {
     newer.header().stamp_ns(t + 500'000ull);
     imu_writer.publish(answered);
     imu_writer.publish(newer);
+    msg::VehicleState s = state_at(t);
+    s.gyro_bias_B({0.0, 0.0, 0.0});
+    state_writer.publish(s);
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
     c.header().stamp_ns(t);
     const std::size_t before = outputs.items().size();

@@ -1,6 +1,7 @@
 #include "fly_command.hpp"
 
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -246,7 +247,9 @@ int run_fly(const std::vector<std::string>& in, const std::atomic<bool>& stop) {
     } catch (const std::invalid_argument&) {
     }
   });
-  dds::Reader<msg::GroundTruth> truth(participant, "ground_truth", [&](const msg::GroundTruth& g, const dds::SampleInfo&) {
+  // Created once everything else is matched: the plant's clock waits for this reader (and the recorder's).
+  const auto make_truth_reader = [&] {
+    return std::make_unique<dds::Reader<msg::GroundTruth>>(participant, "ground_truth", [&](const msg::GroundTruth& g, const dds::SampleInfo&) {
     std::lock_guard<std::mutex> lock(flight.m);
     const std::uint64_t stamp = g.header().stamp_ns();
     const Eigen::Vector3d p = to_eigen(g.p_W());
@@ -260,6 +263,7 @@ int run_fly(const std::vector<std::string>& in, const std::atomic<bool>& stop) {
     flight.truth_seen = true;
     flight.cv.notify_all();
   });
+  };
 
   dds::Reader<msg::VehicleState> states(participant, "vehicle_state", [&](const msg::VehicleState& v, const dds::SampleInfo&) {
     if ((v.status_flags() & msg::STATE_OK) == 0u) return;
@@ -309,6 +313,14 @@ int run_fly(const std::vector<std::string>& in, const std::atomic<bool>& stop) {
 
   std::vector<PhaseStats> stats(scenario.phases.size());
   std::string failure;
+  requests.wait_for_matched(1, 20.0);
+  if (rec && !rec->wait_for_writers({"trajectory_request", "trajectory_reply", "flight_phase", "trajectory", "imu",
+                                     "pose", "ground_truth", "vehicle_state", "controller_reference",
+                                     "rate_thrust_command", "angular_accel_thrust", "rotor_command"},
+                                    20.0)) {
+    std::fprintf(stderr, "[warn] [fly] the recorder has not matched every writer yet; the recording may miss samples\n");
+  }
+  const auto truth = make_truth_reader();
   {
     std::unique_lock<std::mutex> lock(flight.m);
     if (!wait_for(lock, [&] { return flight.truth_seen; }, 60.0)) failure = "no ground truth from the deployment";
@@ -316,22 +328,24 @@ int run_fly(const std::vector<std::string>& in, const std::atomic<bool>& stop) {
       failure = "the vehicle state never became ok (estimator not initialized)";
     }
   }
-  requests.wait_for_matched(1, 20.0);
-  if (rec && !rec->wait_for_writers({"trajectory_request", "trajectory_reply", "flight_phase", "ground_truth", "vehicle_state",
-                                                "controller_reference"}, 10.0)) {
-    std::fprintf(stderr, "[warn] [fly] the recorder has not matched every writer yet; the recording may miss samples\n");
-  }
   // Phase boundaries are fixed in simulated time, so that a lockstep flight does not depend on how fast
   // this process reacts: each request is stamped with its phase's start (the service starts the trajectory
   // there) and sent once the previous trajectory has finished moving, i.e. during the previous phase's
   // settle or hover time, before its start.
-  constexpr double kLeadS = 0.5;  // first phase: this long after the estimator reported ok
+  // The first phase starts this long after the estimator's first ok state: a fixed point in simulated
+  // time, so that two lockstep flights of one scenario are the same flight (deployment-independent).
+  constexpr double kLeadS = 2.0;  // at least; whole seconds
   std::uint64_t next_start = 0;
   std::uint64_t motion_end = 0;   // end of the last trajectory's motion
   {
     std::lock_guard<std::mutex> lock(flight.m);
-    // After the waits above the simulation may be past the estimator's first ok state.
-    next_start = std::max(flight.state_ok_ns, flight.truth_ns) + static_cast<std::uint64_t>(kLeadS * 1e9);
+    // On a whole second: the runner's best-effort reader may miss the estimator's first ok states.
+    next_start = (flight.state_ok_ns / 1'000'000'000ull + static_cast<std::uint64_t>(kLeadS) + 1) * 1'000'000'000ull;
+    if (flight.truth_ns + 100'000'000ull >= next_start) {  // the waits above took longer (real time, slow start)
+      std::fprintf(stderr, "[warn] [fly] first phase starts late (t = %.3f s): not deterministic\n",
+                   static_cast<double>(flight.truth_ns) * 1e-9);
+      next_start = flight.truth_ns + 500'000'000ull;
+    }
     flight.stats = &stats;
     for (std::size_t i = 0; i < scenario.phases.size(); ++i) stats[i].name = scenario.phases[i].name;
   }
@@ -411,6 +425,17 @@ int run_fly(const std::vector<std::string>& in, const std::atomic<bool>& stop) {
   kill(launcher, SIGTERM);
   int status = 0;
   waitpid(launcher, &status, 0);
+  {
+    // The deployment's processes were all waited for (by the launcher, and it by us): their CPU is here.
+    rusage u{};
+    getrusage(RUSAGE_CHILDREN, &u);
+    const double cpu_s = static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+                         static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec) * 1e-6;
+    std::lock_guard<std::mutex> lock(flight.m);
+    const double sim_s = static_cast<double>(flight.truth_ns) * 1e-9;
+    std::fprintf(stderr, "[info] [fly] stack CPU %.2f s for %.2f s simulated: %.1f ms per simulated second\n", cpu_s,
+                 sim_s, sim_s > 0.0 ? cpu_s / sim_s * 1e3 : 0.0);
+  }
 
   if (json) {
     std::printf("{\"scenario\": \"%s\", \"completed\": %s, \"phases\": [", scenario.name.c_str(), failure.empty() ? "true" : "false");

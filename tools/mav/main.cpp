@@ -24,6 +24,8 @@
 #include "fly_command.hpp"
 #include "launch_command.hpp"
 #include "record_command.hpp"
+#include "report_command.hpp"
+#include "replay_command.hpp"
 #include "traj_command.hpp"
 #include "sysid_command.hpp"
 
@@ -46,8 +48,11 @@ int usage(std::FILE* out, int code) {
                "usage: mav <command> [args]\n"
                "  topics [--json]                   every topic: DDS name, type, QoS, nominal rate\n"
                "  fly SCENARIO.yaml [--deploy D.yaml] [--domain N] [--record F.mcap] [--json]  fly a scenario, print tracking errors\n"
-               "  launch DEPLOY.yaml [--host H] [--domain N]  start a deployment's processes (restart, order, signals)\n"
-               "  run PROCESS.yaml [--domain N] [--profile P]  host the components of a process file (composition)\n"
+               "  launch DEPLOY.yaml [--host H] [--domain N] [--set C.KEY=V ...]  start a deployment's processes\n"
+               "  run PROCESS.yaml [--domain N] [--profile P] [--set C.KEY=V ...]  host the components of a process file\n"
+               "      --set COMPONENT.KEY.PATH=VALUE: YAML value laid over that component's config (* = every component\n"
+               "      whose config has KEY), e.g. --set plant.sim.seed=3 --set \"*.vehicle=$PWD/deploy/vehicles/quad_x.yaml\"\n"
+               "      (relative paths in VALUE resolve against the overridden config file: give absolute ones)\n"
                "  check FILE.yaml...                validate deployment, process or vehicle files, exit 2 on the first error\n"
                "  demo [--domain N] [--profile P]   two processes: a 1 kHz source and a latency monitor\n"
                "  components                        the component types this build knows\n"
@@ -55,6 +60,9 @@ int usage(std::FILE* out, int code) {
                "  traj plan REQUEST.yaml [--json]   plan a trajectory request (Sec. IV): summary or exact JSON\n"
                "  sysid --simulate VEHICLE.yaml [--seconds S] [--seed N] [--csv F] [--output F]  identify k (Sec. III-D)\n"
                "  record FILE.mcap [--domain N] [--topics a,b] [--duration S] [--count N]  record topics to MCAP (Cyclone DDS)\n"
+               "  report FILE.mcap [--json] [--out DIR]  flight report of a recording: tables, plots, index.html\n"
+               "  replay FILE.mcap [--topics a,b] [--rate X] [--domain N] [--wait-readers N]  publish a recording again\n"
+               "                                    with its timing, X times real time (0: as fast as possible)\n"
                "Environment: MAVSTACK_DOMAIN_ID, MAVSTACK_QOS_FILE, MAVSTACK_LOG_LEVEL.\n");
   return code;
 }
@@ -115,12 +123,25 @@ int cmd_run(std::vector<std::string> args) {
   take_domain(&args, &domain);
   std::string profile;
   take_option(&args, "--profile", &profile);
+  std::vector<mavstack::runtime::ConfigOverride> overrides;
+  for (std::string text; take_option(&args, "--set", &text);) {
+    try {
+      overrides.push_back(mavstack::runtime::parse_override(text));
+    } catch (const std::invalid_argument& e) {
+      std::fprintf(stderr, "mav run: %s\n", e.what());
+      return kExitConfig;
+    }
+  }
   if (args.size() != 1) return usage(stderr, kExitConfig);
   mavstack::runtime::ProcessSpec spec;
   try {
-    spec = mavstack::runtime::load_process_file(args[0], mavstack::runtime::builtin_registry());
+    spec = mavstack::runtime::load_process_file(args[0], mavstack::runtime::builtin_registry(), overrides);
+    mavstack::runtime::check_overrides_applied(overrides, {&spec});
   } catch (const mavstack::config::ConfigError& e) {
     std::fprintf(stderr, "%s\n", e.what());
+    return kExitConfig;
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "mav run: %s\n", e.what());
     return kExitConfig;
   }
   if (domain >= 0) spec.domain_id = domain;
@@ -241,6 +262,8 @@ int main(int argc, char** argv) {
       install_signal_handlers();
       return mavstack::tools::run_record(args, g_stop);
     }
+    if (cmd == "replay") { install_signal_handlers(); return mavstack::tools::run_replay(args, g_stop); }
+    if (cmd == "report") return mavstack::tools::run_report(args);
     if (cmd == "help" || cmd == "--help" || cmd == "-h") return usage(stdout, 0);
   } catch (const mavstack::config::ConfigError& e) {
     std::fprintf(stderr, "%s\n", e.what());

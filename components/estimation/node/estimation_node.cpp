@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <mutex>
+#include <vector>
 
 #include "estimation_conversions.hpp"
 #include "mavstack/dds/endpoint.hpp"
@@ -28,13 +29,24 @@ class EstimationNode : public runtime::Component {
         }),
         pose_reader_(ctx.participant, "pose", [this](const msg::PoseMeasurement& p, const dds::SampleInfo&) {
           std::lock_guard<std::mutex> lock(mutex_);
-          core_.add_pose(to_core(p));
+          if (held_poses_.size() == kMaxHeldPoses) held_poses_.erase(held_poses_.begin());
+          held_poses_.push_back(to_core(p));
         }),
         imu_reader_(ctx.participant, "imu", [this](const msg::ImuSample& imu, const dds::SampleInfo&) {
           msg::VehicleState out;
           {
             std::lock_guard<std::mutex> lock(mutex_);
-            out = to_msg(core_.add_imu(to_core(imu)), imu.header());
+            // A pose stamped t goes to the filter just before the first IMU sample after t, whether it
+            // arrived before or after the IMU sample of its own stamp (the plant sends both at once): the
+            // states, and with them a lockstep flight, do not depend on which of the two topics DDS
+            // delivered first. The filter fuses it at its stamp either way (Sec. II-A, delayed update).
+            const ImuInput input = to_core(imu);
+            std::size_t used = 0;
+            for (; used < held_poses_.size() && held_poses_[used].stamp_ns < input.stamp_ns; ++used) {
+              core_.add_pose(held_poses_[used]);
+            }
+            held_poses_.erase(held_poses_.begin(), held_poses_.begin() + static_cast<long>(used));
+            out = to_msg(core_.add_imu(input), imu.header());
           }
           state_writer_.publish(out);
         }) {}
@@ -58,8 +70,10 @@ class EstimationNode : public runtime::Component {
 
  private:
   std::string name_;
-  mutable std::mutex mutex_;  // guards core_
+  static constexpr std::size_t kMaxHeldPoses = 64;  // a few seconds of 20 Hz poses without IMU
+  mutable std::mutex mutex_;  // guards core_ and held_poses_
   PoseImuEkf core_;
+  std::vector<PoseInput> held_poses_;  // in arrival order (= stamp order from one source)
   dds::Writer<msg::VehicleState> state_writer_;
   dds::Reader<msg::ResetRequest> reset_reader_;
   dds::Reader<msg::PoseMeasurement> pose_reader_;  // readers last: destroyed first

@@ -51,8 +51,10 @@ class PositionControlNode : public runtime::Component {
 
   void on_state(const msg::VehicleState& state) {
     {
+      // A trajectory takes over at its start time, not on arrival: until then the current reference holds,
+      // so when a trajectory arrives (wall time) does not change a lockstep flight (simulated time).
       std::lock_guard<std::mutex> lock(slot_mutex_);
-      if (pending_) active_ = std::move(pending_);
+      if (pending_ && state.header().stamp_ns() >= pending_->start_time_ns) active_ = std::move(pending_);
     }
     ActiveTrajectory reference;
     if (active_) reference = ActiveTrajectory{&active_->polynomial, active_->start_time_ns};

@@ -33,7 +33,6 @@ class RateControlNode : public runtime::Component {
  public:
   RateControlNode(const runtime::ComponentContext& ctx, const RateControlNodeConfig& config)
       : trigger_(config.trigger),
-        timeout_ns_(static_cast<std::uint64_t>(config.controller.command_timeout_s * 1e9)),
         core_(config.controller),
         watchdog_(config.controller),
         output_writer_(ctx.participant, "angular_accel_thrust"),
@@ -43,6 +42,9 @@ class RateControlNode : public runtime::Component {
                       [this](const msg::VehicleState& s, const dds::SampleInfo&) {
                         std::lock_guard<std::mutex> lock(mutex_);
                         terms_ = estimator_terms(s);
+                        terms_stamp_ = s.header().stamp_ns();
+                        have_state_ = true;
+                        if (trigger_ == RateTrigger::kCommand) answer_if_complete_locked();
                       }),
         imu_reader_(ctx.participant, "imu", [this](const msg::ImuSample& imu, const dds::SampleInfo&) { on_imu(imu); }) {}
 
@@ -60,25 +62,34 @@ class RateControlNode : public runtime::Component {
   void on_command(const msg::RateThrustCommand& c) {
     std::lock_guard<std::mutex> lock(mutex_);
     command_ = to_core(c);
-    if (trigger_ != RateTrigger::kCommand) return;
-    for (const msg::ImuSample& imu : recent_imu_) {
-      if (imu.header().stamp_ns() == command_.stamp_ns && imu.header().stamp_ns() > last_output_stamp_) {
-        compute_locked(imu);
-        return;
-      }
-    }
+    if (trigger_ == RateTrigger::kCommand) answer_if_complete_locked();
   }
 
   void on_imu(const msg::ImuSample& imu) {
     std::lock_guard<std::mutex> lock(mutex_);
     const std::uint64_t stamp = imu.header().stamp_ns();
     if (trigger_ == RateTrigger::kImu) return compute_locked(imu);
+    resends_ = stamp == last_imu_stamp_ ? resends_ + 1 : 0;  // the plant asks again for this step
+    last_imu_stamp_ = stamp;
     recent_imu_[next_imu_++ % recent_imu_.size()] = imu;
-    // The answer came first, or the outer loop is silent: compute now rather than wait for nothing.
-    const bool answered = command_.present && command_.stamp_ns == stamp;
-    const bool stale = !command_.present || command_.stamp_ns + timeout_ns_ < stamp;
-    if (answered || stale) compute_locked(imu);
+    // A silent outer loop or a lost state is answered with what there is at the second re-send (the plant
+    // steps on after its retries); never earlier, which would race the command or state of this step.
+    if (resends_ >= 2 && !answered_locked(stamp)) return compute_locked(imu);
+    answer_if_complete_locked();
   }
+
+  // Lockstep (command trigger): the answer to step k uses the IMU sample, the command and the estimator
+  // terms (bias, attitude) of stamp k, whichever of the three topics arrives last, so that the output
+  // does not depend on delivery order (one process or several give the same flight).
+  void answer_if_complete_locked() {
+    if (!command_.present || answered_locked(command_.stamp_ns)) return;
+    if (!have_state_ || terms_stamp_ < command_.stamp_ns) return;
+    for (const msg::ImuSample& imu : recent_imu_) {
+      if (imu.header().stamp_ns() == command_.stamp_ns) return compute_locked(imu);
+    }
+  }
+
+  bool answered_locked(std::uint64_t stamp) const { return have_output_ && stamp <= last_output_stamp_; }
 
   void compute_locked(const msg::ImuSample& imu) {
     const std::uint64_t stamp = imu.header().stamp_ns();
@@ -90,19 +101,24 @@ class RateControlNode : public runtime::Component {
     msg::AngularAccelThrust m = to_msg(out, imu.header(), fallback);
     output_writer_.publish(m);
     last_output_stamp_ = stamp;
+    have_output_ = true;
     ++updates_;
   }
 
   RateTrigger trigger_;
-  std::uint64_t timeout_ns_;
   RateController core_;
   CommandWatchdog watchdog_;
   std::mutex mutex_;  // guards everything below and the core calls
   StampedRateCommand command_;
   EstimatorTerms terms_;
+  std::uint64_t terms_stamp_{0};     // stamp of the state terms_ came from
+  bool have_state_{false};
+  std::uint64_t last_imu_stamp_{0};  // command trigger: a repeat is the plant re-sending its step
+  int resends_{0};
   std::array<msg::ImuSample, 16> recent_imu_{};  // command trigger: the samples awaiting their answer
   std::size_t next_imu_{0};
   std::uint64_t last_output_stamp_{0};
+  bool have_output_{false};  // stamp 0 is a valid first step
   std::atomic<std::uint64_t> updates_{0}, fallbacks_{0};
   dds::Writer<msg::AngularAccelThrust> output_writer_;
   dds::Reader<msg::RateThrustCommand> command_reader_;  // readers last: destroyed first

@@ -328,9 +328,20 @@ void ConfigNode::check_unique_keys() const {
   }
 }
 
+namespace {
+void set_flow_style(YAML::Node node) {
+  if (node.IsMap() || node.IsSequence()) {
+    node.SetStyle(YAML::EmitterStyle::Flow);  // the parsed style wins over the emitter's otherwise
+    for (auto it = node.begin(); it != node.end(); ++it) set_flow_style(node.IsMap() ? it->second : *it);
+  }
+}
+}  // namespace
+
 std::string ConfigNode::to_flow_yaml() const {
+  const YAML::Node copy = YAML::Clone(node_);
+  set_flow_style(copy);
   YAML::Emitter out;
-  out << YAML::Flow << node_;
+  out << copy;
   return out.c_str();
 }
 

@@ -20,6 +20,8 @@ struct TypeEntry {
   eprosima::fastdds::dds::TopicDataType* (*create_type_support)();  // caller owns (TypeSupport takes it)
   const StampHeader& (*header_of)(const void* sample);
   StampHeader& (*mutable_header_of)(void* sample);
+  void* (*create_sample)();              // a default-constructed sample; free it with destroy_sample
+  void (*destroy_sample)(void* sample);
 };
 
 /// All topic types, in IDL order.

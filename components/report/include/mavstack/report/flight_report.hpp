@@ -1,0 +1,93 @@
+#pragma once
+// The flight report: tracking and estimation errors per phase, estimator consistency, topic rates and
+// losses, control-chain latency and rotor speeds, computed from a recording alone.
+#include <Eigen/Core>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "mavstack/report/recording.hpp"
+
+namespace mavstack::report {
+/// RMS and maximum of an error vector over a set of samples, in 3-D and per axis (m).
+struct ErrorStats {
+  std::uint64_t samples{0};
+  Eigen::Vector3d sum_sq{Eigen::Vector3d::Zero()};
+  double max_m{0.0};
+  Eigen::Vector3d max_axis_m{Eigen::Vector3d::Zero()};
+  std::uint64_t first_ns{0}, last_ns{0};
+
+  void add(std::uint64_t stamp_ns, const Eigen::Vector3d& error);
+  double rms_m() const;  // sqrt(mean |e|^2)
+  Eigen::Vector3d rms_axis_m() const;
+  double duration_s() const;  // last - first sample stamp, as `mav fly` reports it
+};
+
+struct PhaseReport {
+  std::string name;
+  std::uint64_t start_ns{0}, end_ns{0};
+  std::uint64_t truth_samples{0};  // ground truth samples in the window
+  double expected_samples{0.0};    // window length times the ground truth's nominal rate
+  ErrorStats tracking;             // truth - controller reference, at equal stamps
+  ErrorStats estimate;             // estimate - truth, at equal stamps, STATE_OK samples only
+};
+
+/// Fraction of STATE_OK samples whose estimate lies within 3 sigma of the truth.
+struct EstimatorReport {
+  std::uint64_t samples{0};
+  Eigen::Vector3d within_3sigma{Eigen::Vector3d::Zero()};  // per axis, in [0, 1]
+  double within_3sigma_all{0.0};                           // all three axes at once
+};
+
+struct TopicReport {
+  std::string topic, writer;
+  std::uint64_t count{0};
+  std::uint64_t first_stamp_ns{0}, last_stamp_ns{0};
+  double rate_hz{0.0};       // (count - 1) / (last - first stamp), simulated time; 0 below 2 samples
+  double nominal_hz{0.0};    // from the topic table; 0: event topic or unknown
+  double rate_ratio{0.0};    // rate_hz / nominal_hz; 0 without a nominal rate
+  double wall_rate_hz{0.0};  // the same over the recorder's receive times
+  bool numbered{false};      // the writer sets header.seq
+  std::uint64_t first_seq{0}, last_seq{0};
+  std::uint64_t missing_before_first{0};  // first_seq - 1: the recording began late
+  std::uint64_t seq_gaps{0};              // jumps in the sorted, distinct sequence numbers
+  std::uint64_t lost_in_gaps{0};          // numbers missing inside those jumps
+  std::uint64_t duplicates{0};            // repeated sequence numbers
+};
+
+/// One hop of the control chain (or end to end): publish time of the later message minus that of the
+/// earlier one, over the IMU stamps present in both (microseconds, wall clock); nearest-rank percentiles.
+struct LatencyReport {
+  std::string hop;  // e.g. "imu->vehicle_state", "end_to_end"
+  std::uint64_t count{0};
+  double p50_us{0.0}, p99_us{0.0}, max_us{0.0};
+};
+
+struct RotorReport {
+  int rotor{0};  // 1-based
+  double min_rad_s{0.0}, max_rad_s{0.0};
+};
+
+struct FlightReport {
+  std::string file;
+  std::uint64_t messages{0}, undecodable{0};
+  std::vector<PhaseReport> phases;
+  PhaseReport overall;  // every sample inside some phase window
+  EstimatorReport estimator;
+  std::vector<TopicReport> topics;
+  std::vector<LatencyReport> latency;
+  std::vector<RotorReport> rotors;  // true rotor speeds (ground truth)
+  std::vector<std::string> warnings;
+};
+
+/// Nominal rates by DDS topic name (Hz), from the topic table; status is per writer.
+using NominalRates = std::map<std::string, double>;
+
+/// The report of `recording`. Without phase windows the whole recording is one phase named "all";
+/// without controller references the tracking statistics stay empty. Both add a warning.
+FlightReport analyze(const Recording& recording, const NominalRates& nominal_hz);
+
+/// Hop names in chain order, then "end_to_end".
+const std::vector<std::string>& latency_hops();
+}  // namespace mavstack::report

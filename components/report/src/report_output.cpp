@@ -1,0 +1,241 @@
+#include "mavstack/report/report_output.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+namespace mavstack::report {
+namespace {
+std::string num(double v, const char* format = "%.12g") {
+  if (!std::isfinite(v)) return "null";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
+}
+
+std::string num(std::uint64_t v) { return std::to_string(v); }
+
+std::string quoted(const std::string& s) {
+  std::string o = "\"";
+  for (const char c : s) {
+    if (c == '"' || c == '\\') {
+      o += '\\';
+      o += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", c);
+      o += buf;
+    } else {
+      o += c;
+    }
+  }
+  return o + "\"";
+}
+
+std::string vec(const Eigen::Vector3d& v) { return "[" + num(v.x()) + ", " + num(v.y()) + ", " + num(v.z()) + "]"; }
+
+template <class T, class F>
+std::string list(const std::vector<T>& items, F item, const char* separator = ",\n    ") {
+  std::string o = "[";
+  for (std::size_t i = 0; i < items.size(); ++i) o += (i ? separator : "") + item(items[i]);
+  return o + "]";
+}
+
+double seconds(std::uint64_t ns) { return static_cast<double>(ns) * 1e-9; }
+
+std::string phase_json(const PhaseReport& p) {
+  const ErrorStats& t = p.tracking;
+  const ErrorStats& e = p.estimate;
+  return "{\"name\": " + quoted(p.name) + ", \"start_s\": " + num(seconds(p.start_ns)) +
+         ", \"end_s\": " + num(seconds(p.end_ns)) + ", \"duration_s\": " + num(t.duration_s()) +
+         ", \"samples\": " + num(t.samples) + ", \"truth_samples\": " + num(p.truth_samples) +
+         ", \"expected_samples\": " + num(p.expected_samples, "%.0f") + ", \"rms_m\": " + num(t.rms_m()) +
+         ", \"max_m\": " + num(t.max_m) + ", \"rms_axis_m\": " + vec(t.rms_axis_m()) +
+         ", \"max_axis_m\": " + vec(t.max_axis_m) + ", \"estimate_samples\": " + num(e.samples) +
+         ", \"estimate_rms_axis_m\": " + vec(e.rms_axis_m()) + ", \"estimate_max_axis_m\": " + vec(e.max_axis_m) + "}";
+}
+
+std::string topic_json(const TopicReport& t) {
+  return "{\"topic\": " + quoted(t.topic) + ", \"writer\": " + quoted(t.writer) + ", \"count\": " + num(t.count) +
+         ", \"first_stamp_s\": " + num(seconds(t.first_stamp_ns)) +
+         ", \"last_stamp_s\": " + num(seconds(t.last_stamp_ns)) + ", \"rate_hz\": " + num(t.rate_hz) +
+         ", \"nominal_hz\": " + num(t.nominal_hz) + ", \"rate_ratio\": " + num(t.rate_ratio) +
+         ", \"wall_rate_hz\": " + num(t.wall_rate_hz) + ", \"numbered\": " + (t.numbered ? "true" : "false") +
+         ", \"first_seq\": " + num(t.first_seq) + ", \"last_seq\": " + num(t.last_seq) +
+         ", \"missing_before_first\": " + num(t.missing_before_first) + ", \"seq_gaps\": " + num(t.seq_gaps) +
+         ", \"lost_in_gaps\": " + num(t.lost_in_gaps) + ", \"duplicates\": " + num(t.duplicates) + "}";
+}
+
+std::string latency_json(const LatencyReport& l) {
+  const auto value = [&](double v) { return l.count ? num(v, "%.3f") : std::string("null"); };
+  return "{\"hop\": " + quoted(l.hop) + ", \"count\": " + num(l.count) + ", \"p50\": " + value(l.p50_us) +
+         ", \"p99\": " + value(l.p99_us) + ", \"max\": " + value(l.max_us) + "}";
+}
+
+std::string html_escape(const std::string& s) {
+  std::string o;
+  for (const char c : s) {
+    switch (c) {
+      case '<': o += "&lt;"; break;
+      case '>': o += "&gt;"; break;
+      case '&': o += "&amp;"; break;
+      case '"': o += "&quot;"; break;
+      default: o += c;
+    }
+  }
+  return o;
+}
+
+std::string row(const std::vector<std::string>& cells, const char* tag = "td") {
+  std::string o = "<tr>";
+  for (const std::string& c : cells) o += std::string("<") + tag + ">" + html_escape(c) + "</" + tag + ">";
+  return o + "</tr>\n";
+}
+
+std::string fixed(double v, int digits) {
+  if (!std::isfinite(v)) return "-";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+std::string topic_name(const TopicReport& t) { return t.writer.empty() ? t.topic : t.topic + " [" + t.writer + "]"; }
+
+std::vector<std::string> phase_cells(const PhaseReport& p) {
+  const Eigen::Vector3d a = p.tracking.rms_axis_m(), e = p.estimate.rms_axis_m();
+  return {p.name,
+          fixed(seconds(p.start_ns), 3),
+          fixed(seconds(p.end_ns), 3),
+          std::to_string(p.tracking.samples),
+          fixed(p.tracking.rms_m(), 4),
+          fixed(p.tracking.max_m, 4),
+          fixed(a.x(), 4),
+          fixed(a.y(), 4),
+          fixed(a.z(), 4),
+          fixed(e.x(), 4),
+          fixed(e.y(), 4),
+          fixed(e.z(), 4)};
+}
+
+std::vector<std::string> topic_cells(const TopicReport& t) {
+  return {topic_name(t),
+          std::to_string(t.count),
+          fixed(t.rate_hz, 2),
+          fixed(t.nominal_hz, 1),
+          fixed(t.wall_rate_hz, 2),
+          t.numbered ? std::to_string(t.first_seq) : "-",
+          t.numbered ? std::to_string(t.missing_before_first) : "-",
+          t.numbered ? std::to_string(t.seq_gaps) : "-",
+          t.numbered ? std::to_string(t.lost_in_gaps) : "-"};
+}
+
+std::vector<std::string> latency_cells(const LatencyReport& l) {
+  return {l.hop, std::to_string(l.count), l.count ? fixed(l.p50_us, 1) : "-", l.count ? fixed(l.p99_us, 1) : "-",
+          l.count ? fixed(l.max_us, 1) : "-"};
+}
+
+const std::vector<std::string> kPhaseHeader = {"phase", "start (s)", "end (s)", "samples",   "rms (m)",   "max (m)",
+                                               "rms x", "rms y",     "rms z",   "est rms x", "est rms y", "est rms z"};
+const std::vector<std::string> kTopicHeader = {"topic",     "count",          "rate (Hz)", "nominal",     "wall (Hz)",
+                                               "first seq", "missing before", "gaps",      "lost in gaps"};
+const std::vector<std::string> kLatencyHeader = {"hop", "count", "p50 (us)", "p99 (us)", "max (us)"};
+}  // namespace
+
+std::string to_json(const FlightReport& r, const std::vector<std::string>& plots) {
+  const EstimatorReport& e = r.estimator;
+  return "{\"file\": " + quoted(r.file) + ",\n  \"messages\": " + num(r.messages) +
+         ", \"undecodable\": " + num(r.undecodable) + ",\n  \"phases\": " + list(r.phases, phase_json) +
+         ",\n  \"overall\": " + phase_json(r.overall) + ",\n  \"estimator\": {\"samples\": " + num(e.samples) +
+         ", \"within_3sigma\": " + vec(e.within_3sigma) + ", \"within_3sigma_all\": " + num(e.within_3sigma_all) +
+         "},\n  \"topics\": " + list(r.topics, topic_json) + ",\n  \"latency_us\": " + list(r.latency, latency_json) +
+         ",\n  \"rotors\": " +
+         list(r.rotors,
+              [](const RotorReport& w) {
+                return "{\"rotor\": " + std::to_string(w.rotor) + ", \"min_rad_s\": " + num(w.min_rad_s) +
+                       ", \"max_rad_s\": " + num(w.max_rad_s) + "}";
+              }) +
+         ",\n  \"plots\": " + list(plots, quoted, ", ") + ",\n  \"warnings\": " + list(r.warnings, quoted) + "}\n";
+}
+
+std::string to_html(const FlightReport& r, const std::vector<std::string>& plots) {
+  std::string o =
+      "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>mav report: " + html_escape(r.file) +
+      "</title>\n<style>body{font-family:sans-serif;margin:2em}table{border-collapse:collapse;margin-bottom:"
+      "1.5em}td,th{border:1px solid #aaa;padding:2px 8px;text-align:right}td:first-child{text-align:left}"
+      "img{max-width:100%}</style></head><body>\n<h1>Flight report</h1>\n<p>" +
+      html_escape(r.file) + ": " + std::to_string(r.messages) + " messages</p>\n";
+  if (!r.warnings.empty()) {
+    o += "<ul>\n";
+    for (const std::string& w : r.warnings) o += "<li>" + html_escape(w) + "</li>\n";
+    o += "</ul>\n";
+  }
+  o += "<h2>Tracking (truth - reference) and estimation (estimate - truth) per phase (m)</h2>\n<table>\n" +
+       row(kPhaseHeader, "th");
+  for (const PhaseReport& p : r.phases) o += row(phase_cells(p));
+  o += row(phase_cells(r.overall)) + "</table>\n";
+  const EstimatorReport& e = r.estimator;
+  o += "<h2>Estimator consistency</h2>\n<table>\n" + row({"samples", "within 3 sigma x", "y", "z", "all"}, "th") +
+       row({std::to_string(e.samples), fixed(e.within_3sigma.x(), 4), fixed(e.within_3sigma.y(), 4),
+            fixed(e.within_3sigma.z(), 4), fixed(e.within_3sigma_all, 4)}) +
+       "</table>\n<h2>Topics</h2>\n<table>\n" + row(kTopicHeader, "th");
+  for (const TopicReport& t : r.topics) o += row(topic_cells(t));
+  o += "</table>\n<h2>Latency (publish to publish, wall clock)</h2>\n<table>\n" + row(kLatencyHeader, "th");
+  for (const LatencyReport& l : r.latency) o += row(latency_cells(l));
+  o += "</table>\n<h2>Rotor speeds (rad/s)</h2>\n<table>\n" + row({"rotor", "min", "max"}, "th");
+  for (const RotorReport& w : r.rotors)
+    o += row({std::to_string(w.rotor), fixed(w.min_rad_s, 1), fixed(w.max_rad_s, 1)});
+  o += "</table>\n<h2>Plots</h2>\n";
+  for (const std::string& p : plots)
+    o += "<p><img src=\"" + html_escape(p) + "\" alt=\"" + html_escape(p) + "\"></p>\n";
+  return o + "</body></html>\n";
+}
+
+std::string to_text(const FlightReport& r) {
+  std::string o;
+  char line[512];
+  std::snprintf(line, sizeof line, "%s: %llu messages\n", r.file.c_str(), static_cast<unsigned long long>(r.messages));
+  o += line;
+  std::snprintf(line, sizeof line, "\n%-12s %8s %9s %9s %9s %9s %9s %9s %9s %9s\n", "phase", "samples", "rms (m)",
+                "max (m)", "rms x", "rms y", "rms z", "est x", "est y", "est z");
+  o += line;
+  const auto phase_line = [&](const PhaseReport& p) {
+    const Eigen::Vector3d a = p.tracking.rms_axis_m(), e = p.estimate.rms_axis_m();
+    std::snprintf(line, sizeof line, "%-12s %8llu %9.4f %9.4f %9.4f %9.4f %9.4f %9.4f %9.4f %9.4f\n", p.name.c_str(),
+                  static_cast<unsigned long long>(p.tracking.samples), p.tracking.rms_m(), p.tracking.max_m, a.x(),
+                  a.y(), a.z(), e.x(), e.y(), e.z());
+    o += line;
+  };
+  for (const PhaseReport& p : r.phases) phase_line(p);
+  phase_line(r.overall);
+  const EstimatorReport& e = r.estimator;
+  std::snprintf(line, sizeof line, "\nestimator: %llu samples, within 3 sigma x %.4f y %.4f z %.4f all %.4f\n",
+                static_cast<unsigned long long>(e.samples), e.within_3sigma.x(), e.within_3sigma.y(),
+                e.within_3sigma.z(), e.within_3sigma_all);
+  o += line;
+  std::snprintf(line, sizeof line, "\n%-44s %8s %9s %8s %9s %9s %9s %6s %9s\n", "topic", "count", "rate (Hz)",
+                "nominal", "wall (Hz)", "first seq", "missing", "gaps", "lost");
+  o += line;
+  for (const TopicReport& t : r.topics) {
+    const std::vector<std::string> c = topic_cells(t);
+    std::snprintf(line, sizeof line, "%-44s %8s %9s %8s %9s %9s %9s %6s %9s\n", c[0].c_str(), c[1].c_str(),
+                  c[2].c_str(), c[3].c_str(), c[4].c_str(), c[5].c_str(), c[6].c_str(), c[7].c_str(), c[8].c_str());
+    o += line;
+  }
+  std::snprintf(line, sizeof line, "\n%-44s %8s %10s %10s %10s\n", "latency (us)", "count", "p50", "p99", "max");
+  o += line;
+  for (const LatencyReport& l : r.latency) {
+    std::snprintf(line, sizeof line, "%-44s %8llu %10.1f %10.1f %10.1f\n", l.hop.c_str(),
+                  static_cast<unsigned long long>(l.count), l.p50_us, l.p99_us, l.max_us);
+    o += line;
+  }
+  if (!r.rotors.empty()) {
+    o += "\nrotor speeds (rad/s):";
+    for (const RotorReport& w : r.rotors) {
+      std::snprintf(line, sizeof line, "  %d: %.1f..%.1f", w.rotor, w.min_rad_s, w.max_rad_s);
+      o += line;
+    }
+    o += "\n";
+  }
+  return o;
+}
+}  // namespace mavstack::report

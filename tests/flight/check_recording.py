@@ -1,0 +1,95 @@
+#!/usr/bin/env python3
+"""Integration test through a recording: flies a scenario with `mav fly --record`, computes the flight
+report from the recording alone (`mav report --json`) and asserts on it:
+  - per phase, the tracking error of ground truth against the controller's recorded reference
+    (PHASE=MAX_RMS[:MAX_MAX[:MAX_Z]] in metres, as check_fly.py), with every sample of the phase there;
+  - every topic the stack publishes periodically is present at its nominal rate (simulated time), and
+    the 1 kHz topics are complete (the plant's clock waits for the recorder; lost <= 0.1 %);
+  - no sequence gaps on the reliable topics (requests, replies, trajectories, phases, status);
+  - the estimator's error inside its 3-sigma bound on each axis at least 99 % of the time.
+
+check_recording.py MAV SCENARIO DOMAIN OUT_DIR [--deploy FILE] PHASE=BOUNDS ..."""
+import json
+import os
+import subprocess
+import sys
+
+RELIABLE = {"mavstack/trajectory", "mavstack/trajectory_request", "mavstack/trajectory_reply",
+            "mavstack/flight_phase", "mavstack/status"}
+PERIODIC = {"mavstack/imu": 1000, "mavstack/rotor_speeds": 1000, "mavstack/ground_truth": 1000,
+            "mavstack/vehicle_state": 1000, "mavstack/controller_reference": 1000,
+            "mavstack/rate_thrust_command": 1000, "mavstack/angular_accel_thrust": 1000,
+            "mavstack/rotor_command": 1000, "mavstack/pose": 20}
+
+
+def main():
+    mav, scenario, domain, out_dir = sys.argv[1:5]
+    rest = sys.argv[5:]
+    extra = []
+    if rest and rest[0] == "--deploy":
+        extra, rest = ["--deploy", rest[1]], rest[2:]
+    bounds = {}
+    for spec in rest:
+        name, values = spec.split("=")
+        parts = [float(v) for v in values.split(":")] + [float("inf")] * 2
+        bounds[name] = parts[:3]
+    os.makedirs(out_dir, exist_ok=True)
+    rec = os.path.join(out_dir, "flight.mcap")
+    fly = subprocess.run([mav, "fly", scenario, "--json", "--domain", domain, "--record", rec] + extra,
+                         capture_output=True, text=True, timeout=900)
+    if fly.returncode != 0:
+        print(fly.stderr[-4000:])
+        print(f"0 passed, 1 failed: mav fly exited with {fly.returncode}")
+        return 1
+    rep = subprocess.run([mav, "report", rec, "--json", "--out", os.path.join(out_dir, "report")],
+                         capture_output=True, text=True, timeout=300)
+    if rep.returncode != 0:
+        print(rep.stderr[-4000:])
+        print(f"0 passed, 1 failed: mav report exited with {rep.returncode}")
+        return 1
+    report = json.loads(rep.stdout)
+    checks, failed = 0, 0
+
+    def check(ok, text):
+        nonlocal checks, failed
+        checks += 1
+        failed += not ok
+        print(f"{'ok  ' if ok else 'FAIL'} {text}")
+
+    phases = {p["name"]: p for p in report["phases"]}
+    for name, (max_rms, max_max, max_z) in bounds.items():
+        p = phases.get(name)
+        if p is None:
+            check(False, f"{name}: no such phase in the recording")
+            continue
+        # expected_samples is the window length times the rate: a window not on the sample grid holds one less
+        complete = p["samples"] >= p["expected_samples"] - 1 and p["samples"] > 100
+        check(complete and p["rms_m"] < max_rms and p["max_m"] < max_max and p["max_axis_m"][2] < max_z,
+              f"{name}: rms {p['rms_m']:.4f} m (< {max_rms}), max {p['max_m']:.4f} m (< {max_max}), "
+              f"max z {p['max_axis_m'][2]:.4f} m (< {max_z}), {p['samples']} of {p['expected_samples']} samples")
+    topics = {}
+    for t in report["topics"]:
+        topics.setdefault(t["topic"], []).append(t)
+    for topic, nominal in PERIODIC.items():
+        rows = topics.get(topic, [])
+        if len(rows) != 1:
+            check(False, f"{topic}: {len(rows)} rows in the report (expected 1)")
+            continue
+        t = rows[0]
+        lost = t["missing_before_first"] + t["lost_in_gaps"]
+        check(abs(t["rate_hz"] / nominal - 1) < 0.005 and lost <= 0.001 * t["count"],
+              f"{topic}: {t['rate_hz']:.2f} Hz in simulated time (nominal {nominal}), {t['count']} samples, "
+              f"{lost} lost")
+    for topic in sorted(RELIABLE):
+        rows = topics.get(topic, [])
+        gaps = sum(t["seq_gaps"] for t in rows)
+        check(bool(rows) and gaps == 0, f"{topic}: {sum(t['count'] for t in rows)} samples, {gaps} sequence gaps")
+    est = report["estimator"]
+    check(est["samples"] > 1000 and min(est["within_3sigma"]) >= 0.99,
+          f"estimator error inside 3 sigma: {[round(v, 4) for v in est['within_3sigma']]} of {est['samples']} (>= 0.99)")
+    print(f"{checks - failed} passed, {failed} failed")
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
