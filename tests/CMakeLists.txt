@@ -163,6 +163,12 @@ add_test(NAME sysid_offline_recording
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sysid/offline_sysid_test.sh ${mav} ${MAVSTACK_SOURCE_DIR}/deploy/vehicles/firefly.yaml)
 set_tests_properties(sysid_offline_recording PROPERTIES TIMEOUT 180)
 
+# Identification from an excitation flown through the stack and recorded; the report's convergence plot;
+# the fast trajectory with the identified k within 10 % of the RMS with the true parameters.
+add_test(NAME sysid_stack_excitation
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sysid/stack_excitation_test.sh ${mav} ${MAVSTACK_SOURCE_DIR} 106)
+set_tests_properties(sysid_stack_excitation PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+
 # The live sysid component over DDS.
 add_executable(sysid_node_test sysid/sysid_node_test.cpp)
 target_link_libraries(sysid_node_test PRIVATE mavstack::builtin mavstack::runtime mavstack::dds mavstack::config

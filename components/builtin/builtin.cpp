@@ -3,6 +3,7 @@
 #include "allocation_node.hpp"
 #include "demo_nodes.hpp"
 #include "estimation_node.hpp"
+#include "excitation_node.hpp"
 #include "mavstack/estimation/ekf_config.hpp"
 #include "mavstack/position_control/inversion_controller_config.hpp"
 #include "mavstack/rate_control/rate_controller_config.hpp"
@@ -37,6 +38,8 @@ void register_builtin_components(ComponentRegistry& registry) {
                &sim::load_truth_state_config, &sim::make_truth_state_node);
   registry.add("sysid", "parameter identification, Sec. III-D, Eqs. 18-21 (imu, rotor_speeds -> lumped vehicle file)",
                &sysid::load_sysid_node_config, &sysid::make_sysid_node);
+  registry.add("excitation", "identification excitation, Sec. III-D / Fig. 5 (rate_thrust_command -> rate_thrust_command/excited)",
+               &sysid::load_excitation_node_config, &sysid::make_excitation_node);
 }
 }  // namespace mavstack::runtime
 

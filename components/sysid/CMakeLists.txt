@@ -38,6 +38,12 @@ target_include_directories(mavstack_sysid_node PUBLIC node)
 target_link_libraries(mavstack_sysid_node
   PUBLIC mavstack::runtime mavstack::sysid mavstack::allocation
   PRIVATE mavstack_sysid_conversions mavstack::dds mavstack::common mavstack::config)
+# Component "excitation": the identification excitation flown through the stack.
+add_library(mavstack_excitation_node node/excitation_node.cpp)
+add_library(mavstack::excitation_node ALIAS mavstack_excitation_node)
+target_include_directories(mavstack_excitation_node PUBLIC node)
+target_link_libraries(mavstack_excitation_node
+  PUBLIC mavstack::runtime mavstack::sysid_excitation PRIVATE mavstack::dds mavstack::common mavstack::config)
 if(MAVSTACK_BUILD_TESTS)
   add_executable(sysid_conversions_test test/sysid_conversions_test.cpp)
   target_link_libraries(sysid_conversions_test PRIVATE mavstack_sysid_conversions GTest::gtest_main)

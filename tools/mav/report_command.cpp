@@ -1,5 +1,7 @@
 #include "report_command.hpp"
 
+#include "sysid_command.hpp"
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -36,12 +38,16 @@ std::string find_on_path(const std::string& name) {
 }
 
 // Runs `program script` in `dir`; true if it exited 0.
-bool run_in(const std::string& dir, const std::string& program, const std::string& script) {
+bool run_in(const std::string& dir, const std::string& program, std::vector<std::string> args) {
+  args.insert(args.begin(), program);
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
   const pid_t pid = fork();
   if (pid < 0) return false;
   if (pid == 0) {
     if (chdir(dir.c_str()) != 0) _exit(127);
-    execl(program.c_str(), program.c_str(), script.c_str(), static_cast<char*>(nullptr));
+    execv(program.c_str(), argv.data());
     _exit(127);
   }
   int status = 0;
@@ -58,19 +64,24 @@ void write_text(const std::filesystem::path& path, const std::string& text) {
 }
 
 int usage() {
-  std::fprintf(stderr, "usage: mav report FILE.mcap [--json] [--out DIR]\n");
+  std::fprintf(stderr,
+               "usage: mav report FILE.mcap [--json] [--out DIR] [--vehicle VEHICLE.yaml]\n"
+               "  --vehicle  with a flight phase named 'excitation': identify k on it (mav sysid) and plot the\n"
+               "             convergence (the paper's Fig. 5) against this physical-form vehicle's k\n");
   return kExitUsage;
 }
 }  // namespace
 
 int run_report(const std::vector<std::string>& args) {
-  std::string file, out_dir;
+  std::string file, out_dir, vehicle;
   bool json = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
     if (args[i] == "--json") {
       json = true;
     } else if (args[i] == "--out" && i + 1 < args.size()) {
       out_dir = args[++i];
+    } else if (args[i] == "--vehicle" && i + 1 < args.size()) {
+      vehicle = args[++i];
     } else if (file.empty() && !args[i].empty() && args[i][0] != '-') {
       file = args[i];
     } else {
@@ -117,12 +128,35 @@ int run_report(const std::vector<std::string>& args) {
       if (gnuplot.empty()) break;
       const std::filesystem::path image = std::filesystem::path(out_dir) / p.image;
       std::filesystem::remove(image, ec);  // a stale image from an earlier run is no proof of this one
-      if (run_in(out_dir, gnuplot, p.script) && std::filesystem::file_size(image, ec) > 0) {
+      if (run_in(out_dir, gnuplot, {p.script}) && std::filesystem::file_size(image, ec) > 0) {
         plots.push_back(p.image);
       } else {
         std::fprintf(stderr, "[warn] [report] gnuplot %s failed: no %s\n", p.script.c_str(), p.image.c_str());
         code = kExitPlots;
       }
+    }
+    bool excitation = false;
+    for (const auto& p : result.phases) excitation = excitation || p.name == "excitation";
+    if (!vehicle.empty() && excitation) {
+      // Parameter identification on the excitation phase: estimates in sysid.txt, history in sysid.csv,
+      // the convergence plot from deploy/sysid/convergence.gp.
+      const std::filesystem::path dir(out_dir);
+      RecordingOptions o{vehicle, (dir / "identified_vehicle.yaml").string(), "excitation", vehicle,
+                         (dir / "sysid.csv").string()};
+      std::FILE* text_out = std::fopen((dir / "sysid.txt").c_str(), "w");
+      const int rc = text_out ? identify_recording(file, o, text_out) : 1;
+      if (text_out) std::fclose(text_out);
+      const std::string script = std::string(MAVSTACK_SOURCE_DIR) + "/deploy/sysid/convergence.gp";
+      const std::string image = "sysid_convergence.png";
+      if (rc != 0 || gnuplot.empty() ||
+          !run_in(out_dir, gnuplot, {"-e", "csv='sysid.csv'; png='" + image + "'", script})) {
+        std::fprintf(stderr, "[warn] [report] identification or its plot failed (see %s/sysid.txt)\n", out_dir.c_str());
+        code = kExitPlots;
+      } else {
+        plots.push_back(image);
+      }
+    } else if (!vehicle.empty()) {
+      std::fprintf(stderr, "[warn] [report] --vehicle: the recording has no phase named 'excitation'\n");
     }
     const std::string text = report::to_json(result, plots);
     write_text(std::filesystem::path(out_dir) / "report.json", text);

@@ -4,12 +4,14 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <memory>
 
 #include "mavstack/allocation/allocation_setup.hpp"
 #include "mavstack/allocation/geometry_registry.hpp"
 #include "mavstack/common/eigen_arrays.hpp"
 #include "mavstack/msg/sensors.h"
+#include "mavstack/msg/status.h"
 #include "mavstack/msg/type_table.hpp"
 #include "mavstack/recorder/mcap_reader.hpp"
 #include "mavstack/recorder/mcap_writer.hpp"
@@ -33,10 +35,13 @@ int usage(const std::string& problem) {
                "mav sysid: %s\n"
                "usage: mav sysid --simulate VEHICLE.yaml [--scenario S.yaml] [--seconds S] [--seed N]\n"
                "                 [--csv FILE] [--output FILE]\n"
-               "       mav sysid FILE.mcap --vehicle VEHICLE.yaml [--output FILE]\n"
+               "       mav sysid FILE.mcap --vehicle VEHICLE.yaml [--phase NAME] [--truth VEHICLE.yaml] [--csv FILE]\n"
+               "                 [--output FILE]\n"
                "  --simulate  fly the excitation with this (physical-form) vehicle in the plant core\n"
                "  FILE.mcap   a recording with imu and rotor_speeds (mav record / mav fly --record); --vehicle\n"
                "              gives the geometry (A of Eq. 15) and the rotor speed unit\n"
+               "  --phase     only the samples of this flight phase (mav fly --record), e.g. excitation\n"
+               "  --truth     compare with the k implied by this physical-form vehicle (Eqs. 16-18)\n"
                "  --scenario  excitation scenario (default deploy/scenarios/excitation.yaml)\n"
                "  --seconds   flight length (default: the scenario's)\n"
                "  --seed      plant noise seed (default: the sim file's)\n"
@@ -57,8 +62,54 @@ bool take(std::vector<std::string>* args, const std::string& name, std::string* 
   }
   return false;
 }
-// Offline identification on a recording: imu and rotor_speeds in file order into the same estimator.
-int identify_recording(const std::string& file, const std::string& vehicle_file, const std::string& output) {
+void print_truth(std::FILE* out, const sysid::SysidResult& result, const sysid::SysidEstimator& estimator,
+                 const Eigen::Vector4d& truth) {
+  for (int i = 0; i < 4; ++i) {
+    const sysid::Estimate& e = result.k[static_cast<std::size_t>(i)];
+    std::fprintf(out, "%-4s truth %.5e (Eqs. 16-18): error %+.3f %% (%.1f sigma)\n", kNames[i], truth[i],
+                100.0 * (e.value / truth[i] - 1.0), std::abs(e.value - truth[i]) / e.sigma);
+  }
+  std::fprintf(out, "k_T by plain averaging: ratio of means %+.3f %%, mean of ratios %+.3f %%\n",
+              100.0 * (estimator.thrust_ratio_of_means() / truth[3] - 1.0),
+              100.0 * (estimator.thrust_mean_of_ratios() / truth[3] - 1.0));
+}
+
+// The estimates' history for deploy/sysid/convergence.gp (the paper's Fig. 5); truth columns NaN if unknown.
+bool write_trace_csv(const std::string& csv, const sysid::SysidEstimator& estimator, const Eigen::Vector4d& truth) {
+  std::ofstream out(csv);
+  out << "# t_s k_wx k_wy k_wz k_T sigma_wx sigma_wy sigma_wz sigma_T truth_wx truth_wy truth_wz truth_T\n";
+  char line[400];
+  for (const sysid::TracePoint& p : estimator.trace()) {
+    std::snprintf(line, sizeof line, "%.3f %.8e %.8e %.8e %.8e %.4e %.4e %.4e %.4e %.8e %.8e %.8e %.8e\n", p.t_s,
+                  p.k[0], p.k[1], p.k[2], p.k[3], p.sigma[0], p.sigma[1], p.sigma[2], p.sigma[3], truth[0], truth[1],
+                  truth[2], truth[3]);
+    out << line;
+  }
+  return static_cast<bool>(out);
+}
+
+}  // namespace
+
+int identify_recording(const std::string& file, const RecordingOptions& o, std::FILE* out_text) {
+  const std::string& vehicle_file = o.vehicle_file;
+  const std::string& output = o.output;
+  std::uint64_t from_ns = 0, to_ns = UINT64_MAX;
+  if (!o.phase.empty()) {
+    bool found = false;
+    msg::FlightPhase phase;
+    recorder::read_mcap(file, [&](const recorder::McapMessage& m) {
+      if (m.topic == "mavstack/flight_phase" &&
+          msg::deserialize_cdr(msg::type_entry<msg::FlightPhase>(), m.data.data(), m.data.size(), &phase) &&
+          phase.name().to_string() == o.phase) {
+        from_ns = phase.start_ns();
+        to_ns = phase.end_ns();
+        found = true;
+      }
+    });
+    if (!found) return usage(file + " has no flight phase named '" + o.phase + "'");
+    std::fprintf(out_text, "phase '%s': %.3f .. %.3f s\n", o.phase.c_str(), static_cast<double>(from_ns) * 1e-9,
+                static_cast<double>(to_ns) * 1e-9);
+  }
   allocation::GeometryRegistry registry;
   allocation::register_builtin_geometries(registry);
   const allocation::AllocationSetup setup = allocation::load_allocation_file(vehicle_file, &registry);
@@ -71,15 +122,17 @@ int identify_recording(const std::string& file, const std::string& vehicle_file,
   const std::uint64_t total = recorder::read_mcap(file, [&](const recorder::McapMessage& m) {
     if (m.topic == "mavstack/imu") {
       if (!msg::deserialize_cdr(msg::type_entry<msg::ImuSample>(), m.data.data(), m.data.size(), &imu)) return void(++bad);
+      if (imu.header().stamp_ns() < from_ns || imu.header().stamp_ns() >= to_ns) return;
       ++n_imu;
       if (auto s = pairer.add_imu(imu.header().stamp_ns(), to_eigen(imu.gyro_B()), to_eigen(imu.accel_B()))) estimator.add(*s);
     } else if (m.topic == "mavstack/rotor_speeds") {
       if (!msg::deserialize_cdr(msg::type_entry<msg::RotorSpeeds>(), m.data.data(), m.data.size(), &speeds)) return void(++bad);
+      if (speeds.header().stamp_ns() < from_ns || speeds.header().stamp_ns() >= to_ns) return;
       ++n_speeds;
       if (auto v = sysid::to_core(speeds)) pairer.add_rotor_speeds(speeds.header().stamp_ns(), *v);
     }
   });
-  std::printf("%s: %llu messages, %llu imu, %llu rotor_speeds, %llu undecodable\n", file.c_str(),
+  std::fprintf(out_text, "%s: %llu messages, %llu imu, %llu rotor_speeds, %llu undecodable\n", file.c_str(),
               static_cast<unsigned long long>(total), static_cast<unsigned long long>(n_imu),
               static_cast<unsigned long long>(n_speeds), static_cast<unsigned long long>(bad));
   if (n_imu == 0 || n_speeds == 0) {
@@ -87,16 +140,21 @@ int identify_recording(const std::string& file, const std::string& vehicle_file,
     return 1;
   }
   const sysid::SysidResult result = estimator.result();
-  std::printf("%s", sysid::format_result(result).c_str());
+  std::fputs(sysid::format_result(result).c_str(), out_text);
+  Eigen::Vector4d truth = Eigen::Vector4d::Constant(std::numeric_limits<double>::quiet_NaN());
+  if (!o.truth_file.empty()) {
+    truth = vehicle::lumped_parameters(vehicle::load_vehicle_file(o.truth_file));
+    print_truth(out_text, result, estimator, truth);
+  }
+  if (!o.csv.empty() && !write_trace_csv(o.csv, estimator, truth)) return usage("cannot write " + o.csv);
   if (!output.empty()) {
     std::ofstream out(output);
     out << sysid::lumped_vehicle_yaml(setup.vehicle, result, "mav sysid " + file);
     if (!out) return usage("cannot write " + output);
-    std::printf("identified vehicle written to %s\n", output.c_str());
+    std::fprintf(out_text, "identified vehicle written to %s\n", output.c_str());
   }
   return 0;
 }
-}  // namespace
 
 int run_sysid(const std::vector<std::string>& arguments) {
   std::vector<std::string> args = arguments;
@@ -111,10 +169,14 @@ int run_sysid(const std::vector<std::string>& arguments) {
   std::string record_samples;
   take(&args, "--record-samples", &record_samples);
   if (!simulate) {
-    std::string vehicle;
-    take(&args, "--vehicle", &vehicle);
-    if (args.size() != 1 || vehicle.empty()) return usage("expected --simulate VEHICLE.yaml, or FILE.mcap --vehicle VEHICLE.yaml");
-    return identify_recording(args[0], vehicle, output);
+    RecordingOptions o;
+    o.output = output;
+    o.csv = csv;
+    take(&args, "--vehicle", &o.vehicle_file);
+    take(&args, "--phase", &o.phase);
+    take(&args, "--truth", &o.truth_file);
+    if (args.size() != 1 || o.vehicle_file.empty()) return usage("expected --simulate VEHICLE.yaml, or FILE.mcap --vehicle VEHICLE.yaml");
+    return identify_recording(args[0], o, stdout);
   }
   if (!args.empty()) return usage("unexpected argument '" + args[0] + "'");
 
@@ -177,26 +239,8 @@ int run_sysid(const std::vector<std::string>& arguments) {
               scenario.duration_s, stats.max_rate_B.x(), stats.max_rate_B.y(), stats.max_rate_B.z(),
               stats.max_position_error_m, stats.min_rotor_speed_rad_s, stats.max_rotor_speed_rad_s);
   std::printf("%s", sysid::format_result(result).c_str());
-  for (int i = 0; i < 4; ++i) {
-    const sysid::Estimate& e = result.k[static_cast<std::size_t>(i)];
-    std::printf("%-4s truth %.5e (Eqs. 16-18): error %+.3f %% (%.1f sigma)\n", kNames[i], truth[i],
-                100.0 * (e.value / truth[i] - 1.0), std::abs(e.value - truth[i]) / e.sigma);
-  }
-  std::printf("k_T by plain averaging: ratio of means %+.3f %%, mean of ratios %+.3f %%\n",
-              100.0 * (estimator.thrust_ratio_of_means() / truth[3] - 1.0),
-              100.0 * (estimator.thrust_mean_of_ratios() / truth[3] - 1.0));
-  if (!csv.empty()) {
-    std::ofstream out(csv);
-    out << "# t_s k_wx k_wy k_wz k_T sigma_wx sigma_wy sigma_wz sigma_T truth_wx truth_wy truth_wz truth_T\n";
-    char line[400];
-    for (const sysid::TracePoint& p : estimator.trace()) {
-      std::snprintf(line, sizeof line, "%.3f %.8e %.8e %.8e %.8e %.4e %.4e %.4e %.4e %.8e %.8e %.8e %.8e\n", p.t_s,
-                    p.k[0], p.k[1], p.k[2], p.k[3], p.sigma[0], p.sigma[1], p.sigma[2], p.sigma[3], truth[0], truth[1],
-                    truth[2], truth[3]);
-      out << line;
-    }
-    if (!out) return usage("cannot write " + csv);
-  }
+  print_truth(stdout, result, estimator, truth);
+  if (!csv.empty() && !write_trace_csv(csv, estimator, truth)) return usage("cannot write " + csv);
   if (!output.empty()) {
     std::ofstream out(output);
     out << sysid::lumped_vehicle_yaml(setup.vehicle, result, "mav sysid --simulate " + vehicle_file);

@@ -1,9 +1,19 @@
 #pragma once
-
+#include <cstdio>
 #include <string>
 #include <vector>
 
 namespace mavstack::tools {
+/// Offline identification of k on a recording (`mav sysid FILE.mcap ...`).
+struct RecordingOptions {
+  std::string vehicle_file;  // geometry (A of Eq. 15) and rotor speed unit
+  std::string output;        // identified lumped vehicle file ("" none)
+  std::string phase;         // only the samples of this flight phase ("" all)
+  std::string truth_file;    // physical-form vehicle to compare with ("" none)
+  std::string csv;           // the estimates' history (deploy/sysid/convergence.gp input, "" none)
+};
+/// Prints the estimates (and the comparison) to `out_text`. Returns 0, or 1/2 (message on stderr).
+int identify_recording(const std::string& file, const RecordingOptions& options, std::FILE* out_text);
 
 /// `mav sysid --simulate VEHICLE.yaml [--scenario S.yaml] [--seconds S] [--seed N] [--csv FILE]
 /// [--output FILE]`: flies the excitation scenario (default deploy/scenarios/excitation.yaml, its

@@ -12,7 +12,7 @@
 
 namespace mavstack::rate_control {
 RateControlNodeConfig load_rate_control_node_config(const config::ConfigNode& node) {
-  node.reject_unknown_keys({"controller", "controller_file", "trigger"});
+  node.reject_unknown_keys({"controller", "controller_file", "trigger", "command_suffix"});
   RateControlNodeConfig c;
   node.check(!(node.has("controller") && node.has("controller_file")), "controller_file",
              "give either controller or controller_file, not both");
@@ -25,6 +25,8 @@ RateControlNodeConfig load_rate_control_node_config(const config::ConfigNode& no
   node.read_optional("trigger", &trigger);
   node.check(trigger == "imu" || trigger == "command", "trigger", "expected imu or command, got '" + trigger + "'");
   c.trigger = trigger == "imu" ? RateTrigger::kImu : RateTrigger::kCommand;
+  node.read_optional("command_suffix", &c.command_suffix);
+  node.check(c.command_suffix.empty() || c.command_suffix.front() == '/', "command_suffix", "must start with '/'");
   return c;
 }
 
@@ -37,7 +39,8 @@ class RateControlNode : public runtime::Component {
         watchdog_(config.controller),
         output_writer_(ctx.participant, "angular_accel_thrust"),
         command_reader_(ctx.participant, "rate_thrust_command",
-                        [this](const msg::RateThrustCommand& c, const dds::SampleInfo&) { on_command(c); }),
+                        [this](const msg::RateThrustCommand& c, const dds::SampleInfo&) { on_command(c); },
+                        dds::EndpointOptions{config.command_suffix, ""}),
         state_reader_(ctx.participant, "vehicle_state",
                       [this](const msg::VehicleState& s, const dds::SampleInfo&) {
                         std::lock_guard<std::mutex> lock(mutex_);

@@ -1,5 +1,6 @@
 #pragma once
 #include <memory>
+#include <string>
 
 #include "mavstack/rate_control/rate_controller_config.hpp"
 #include "mavstack/runtime/component.hpp"
@@ -17,6 +18,7 @@ enum class RateTrigger {
 struct RateControlNodeConfig {
   RateControllerConfig controller;
   RateTrigger trigger{RateTrigger::kImu};
+  std::string command_suffix;  // reads rate_thrust_command + this (e.g. "/excited" behind the excitation)
 };
 RateControlNodeConfig load_rate_control_node_config(const config::ConfigNode& node);
 

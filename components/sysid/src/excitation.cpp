@@ -124,25 +124,31 @@ ExcitationController::ExcitationController(const sim::PlantModel& model, const E
   unmix_ = mix.completeOrthogonalDecomposition().pseudoInverse();
 }
 
-Eigen::Matrix3d ExcitationController::excitation_attitude(double t) const {
-  const auto& a = scenario_.axes;
+Eigen::Matrix3d excitation_attitude(const ExcitationScenario& s, double t) {
+  const auto& a = s.axes;
   return (Eigen::AngleAxisd(axis_angle(a[2], t), Eigen::Vector3d::UnitZ()) *
           Eigen::AngleAxisd(axis_angle(a[1], t), Eigen::Vector3d::UnitY()) *
           Eigen::AngleAxisd(axis_angle(a[0], t), Eigen::Vector3d::UnitX()))
       .toRotationMatrix();
 }
 
-Eigen::Vector3d ExcitationController::excitation_rate_B(double t) const {
+Eigen::Vector3d excitation_rate_B(const ExcitationScenario& s, double t) {
   const double h = kDifferenceStep;
-  return vee_log(excitation_attitude(t - h).transpose() * excitation_attitude(t + h)) / (2.0 * h);
+  return vee_log(excitation_attitude(s, t - h).transpose() * excitation_attitude(s, t + h)) / (2.0 * h);
 }
 
-double ExcitationController::thrust_offset(double t) const {
-  const ThrustExcitation& e = scenario_.thrust;
+double excitation_thrust_offset(const ExcitationScenario& s, double t) {
+  const ThrustExcitation& e = s.thrust;
   const double tau = t - e.start_s;
   if (e.duration_s <= 0.0) return 0.0;
   return envelope(tau, e.duration_s, e.ramp_s) * e.amplitude_m_s2 * std::sin(2.0 * kPi * e.frequency_hz * tau);
 }
+
+Eigen::Matrix3d ExcitationController::excitation_attitude(double t) const {
+  return sysid::excitation_attitude(scenario_, t);
+}
+Eigen::Vector3d ExcitationController::excitation_rate_B(double t) const { return sysid::excitation_rate_B(scenario_, t); }
+double ExcitationController::thrust_offset(double t) const { return excitation_thrust_offset(scenario_, t); }
 
 sim::RotorCommand ExcitationController::update(const sim::GroundTruth& g) const {
   const double t = static_cast<double>(g.stamp_ns) * 1e-9;

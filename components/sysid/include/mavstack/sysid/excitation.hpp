@@ -57,6 +57,13 @@ struct ExcitationScenario {
 ExcitationScenario load_excitation_scenario(const config::ConfigNode& node);
 ExcitationScenario load_excitation_file(const std::string& path);
 
+/// The excitation signals at t (s, from the scenario's start): attitude offset R_exc, its body rate
+/// (rad/s) and the collective thrust offset (m/s^2). Also what the `excitation` component adds to the
+/// outer loop's commands when the excitation is flown through the stack.
+Eigen::Matrix3d excitation_attitude(const ExcitationScenario& scenario, double t_s);
+Eigen::Vector3d excitation_rate_B(const ExcitationScenario& scenario, double t_s);
+double excitation_thrust_offset(const ExcitationScenario& scenario, double t_s);
+
 /// The plant model of a physical-form vehicle with the geometry's rotor layout.
 sim::PlantModel plant_model(const vehicle::VehicleDescription& vehicle, const allocation::Geometry& geometry);
 
