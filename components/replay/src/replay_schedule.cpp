@@ -33,16 +33,13 @@ std::vector<ScheduledMessage> make_schedule(const std::vector<RecordedMessage>& 
   for (std::size_t i = 0; i < messages.size(); ++i) {
     if (selected.empty() || selected.count(messages[i].topic) != 0) schedule.push_back({0, i});
   }
-  // A recorder writes in log-time order already; sorting (stably) only guards against files that do not.
   std::stable_sort(schedule.begin(), schedule.end(), [&](const ScheduledMessage& a, const ScheduledMessage& b) {
-    return messages[a.index].log_time_ns < messages[b.index].log_time_ns;
+    return time_of(messages[a.index]) < time_of(messages[b.index]);
   });
   if (schedule.empty() || rate == 0.0) return schedule;
   const std::uint64_t t0 = time_of(messages[schedule.front().index]);
   for (ScheduledMessage& s : schedule) {
-    // Signed: publish times of different writers need not follow the recorder's receive order.
-    const auto dt = static_cast<std::int64_t>(time_of(messages[s.index]) - t0);
-    s.due_offset_ns = std::llround(static_cast<double>(dt) / rate);
+    s.due_offset_ns = std::llround(static_cast<double>(time_of(messages[s.index]) - t0) / rate);
   }
   return schedule;
 }

@@ -64,7 +64,7 @@ TEST(ReplaySchedule, RateZeroMakesEveryOffsetZero) {
   EXPECT_EQ(offsets(s), (std::vector<std::int64_t>(5, 0)));
 }
 
-// The filter keeps only the named topics; t0 is the first selected message, not the first of the file.
+// The filter keeps only the named topics; t0 is the earliest selected message, not the file's.
 TEST(ReplaySchedule, FilterSelectsTopicsAndRebasesTime) {
   const auto s = make_schedule(imu_pose(), {"pose"}, 1.0);
   EXPECT_EQ(indices(s), (std::vector<std::size_t>{1, 4}));
@@ -72,23 +72,26 @@ TEST(ReplaySchedule, FilterSelectsTopicsAndRebasesTime) {
   EXPECT_EQ(indices(make_schedule(imu_pose(), {"imu", "pose"}, 1.0)), (std::vector<std::size_t>{0, 1, 2, 3, 4}));
 }
 
-// Order is by log time with ties in file order; a publish time that precedes the first gives a negative
-// offset (sent at once) rather than reordering what the recorder saw.
-TEST(ReplaySchedule, OrderIsLogTimeWithTiesInFileOrder) {
-  const std::vector<RecordedMessage> m = {msg("imu", kT0 + kMs, kT0 + 5 * kMs),  // received late
+// Order is by publish time, not by the recorder's log time, and t0 is the earliest publish time; equal
+// times keep file order.
+TEST(ReplaySchedule, OrderIsPublishTimeWithTiesInFileOrder) {
+  const std::vector<RecordedMessage> m = {msg("imu", kT0 + kMs, kT0 + 3 * kMs),   // logged before the pose
                                           msg("imu", kT0 + 2 * kMs, kT0 + 3 * kMs),
-                                          msg("pose", kT0, kT0 + 3 * kMs)};  // tie with the previous one
+                                          msg("pose", kT0, kT0 + 4 * kMs),       // sent first, logged last
+                                          msg("imu", kT0 + 2 * kMs, kT0 + 5 * kMs)};  // tie with index 1
   const auto s = make_schedule(m, {}, 1.0);
-  EXPECT_EQ(indices(s), (std::vector<std::size_t>{1, 2, 0}));
-  EXPECT_EQ(offsets(s), (std::vector<std::int64_t>{0, -2 * static_cast<std::int64_t>(kMs),
-                                                   -static_cast<std::int64_t>(kMs)}));
+  EXPECT_EQ(indices(s), (std::vector<std::size_t>{2, 0, 1, 3}));
+  EXPECT_EQ(offsets(s), (std::vector<std::int64_t>{0, kMs, 2 * kMs, 2 * kMs}));
+  EXPECT_EQ(indices(make_schedule(m, {}, 0.0)), (std::vector<std::size_t>{2, 0, 1, 3}));
 }
 
-// Without a publish time the log time is the time base, for that message and for t0.
+// Without a publish time the log time is the message's time, for the order as for t0.
 TEST(ReplaySchedule, LogTimeStandsInForMissingPublishTime) {
-  const std::vector<RecordedMessage> m = {msg("imu", 0, kT0), msg("imu", kT0 + 3 * kMs, kT0 + 4 * kMs),
-                                          msg("imu", 0, kT0 + 6 * kMs)};
-  EXPECT_EQ(offsets(make_schedule(m, {}, 1.0)), (std::vector<std::int64_t>{0, 3 * kMs, 6 * kMs}));
+  const std::vector<RecordedMessage> m = {msg("imu", 0, kT0 + kMs), msg("imu", kT0 + 3 * kMs, kT0 + 4 * kMs),
+                                          msg("imu", 0, kT0 + 6 * kMs), msg("imu", 0, kT0)};
+  const auto s = make_schedule(m, {}, 1.0);
+  EXPECT_EQ(indices(s), (std::vector<std::size_t>{3, 0, 1, 2}));
+  EXPECT_EQ(offsets(s), (std::vector<std::int64_t>{0, kMs, 3 * kMs, 6 * kMs}));
 }
 
 // Nothing recorded or nothing selected is an empty schedule, not an error.

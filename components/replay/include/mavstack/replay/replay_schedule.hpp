@@ -14,17 +14,23 @@ struct RecordedMessage {
   std::uint64_t publish_time_ns{0};  // DDS source timestamp (MCAP publish time); 0: unknown
 };
 
-/// One message to send: `index` into the recorded messages, due `due_offset_ns` after the replay start
-/// (wall time, may be negative for a message whose publish time precedes the first one's).
+/// One message to send: `index` into the recorded messages, due `due_offset_ns` (>= 0, non-decreasing
+/// along a schedule) after the replay start (wall time).
 struct ScheduledMessage {
   std::int64_t due_offset_ns{0};
   std::size_t index{0};
 };
 
-/// The messages of `topics` (empty: all) in file order by log time, ties in file order. Each message's time
-/// t is its publish time, or its log time when the publish time is 0; with t0 the time of the first
-/// selected message, the due offset is (t - t0) / rate, rounded to the nearest ns. `rate` 1 is real time,
-/// 2 twice as fast; 0 sends everything at once (every offset 0).
+/// The messages of `topics` (empty: all) ordered by their time t, ties in file order. t is the publish
+/// time, or the log time when the publish time is 0; with t0 the earliest t selected, the due offset is
+/// (t - t0) / rate, rounded to the nearest ns. `rate` 1 is real time, 2 twice as fast; 0 sends everything
+/// at once (every offset 0, same order).
+///
+/// Why publish time and not the file's log-time order: log time is when the recorder, another process
+/// with one deep reader per topic, took the sample; across topics it can be off by hundreds of ms (in a
+/// lockstep flight a pose was logged up to 195 ms before the imu sample of its stamp). The publish time
+/// is the writer's own clock at write: for the samples of one process it is their send order exactly, the
+/// order in which the flown components received them.
 /// @throws std::invalid_argument if rate is negative or not finite, or if a name in `topics` is in no
 /// message (the message lists the recorded topics).
 std::vector<ScheduledMessage> make_schedule(const std::vector<RecordedMessage>& messages,
