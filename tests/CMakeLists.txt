@@ -43,7 +43,7 @@ set_tests_properties(mav_topics_lists_every_topic PROPERTIES
 
 # Network confinement in namespaces of its own (needs root, as CI has): nothing leaves loopback by default.
 add_test(NAME network_confinement COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/net/network_confinement.sh ${mav} 73)
-set_tests_properties(network_confinement PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
+set_tests_properties(network_confinement PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE)
 
 
 # Every topic type across two processes with its QoS (echo_peer is the second process).

@@ -2,7 +2,9 @@
 # Network confinement of the DDS traffic, checked on an interface of our own:
 #  1. In a namespace whose only external interface is a veth, the demo (default profile) works and sends
 #     not one packet through the veth: discovery and data stay on shared memory and 127.0.0.1.
-#  2. With the opt-in mavstack_network profile, a source in namespace A and a monitor in namespace B
+#  2. A recorded lockstep flight (the main job's shape: mav fly + the stack + the Cyclone DDS recorder) in
+#     the same namespace sends not one packet through the veth either, and records.
+#  3. With the opt-in mavstack_network profile, a source in namespace A and a monitor in namespace B
 #     ("two hosts") talk across the veth: the same counter does move, so check 1 can fail.
 # Addresses are inside the namespaces this script creates (10.213.7.0/24 on the veth pair) and nowhere else.
 set -euo pipefail
@@ -38,6 +40,19 @@ echo "localhost profile: ${received:-0} samples received, $((after - before)) pa
 if [[ -z $received || $received -lt 1000 ]]; then echo "FAIL: the demo did not deliver data"; fail=1; fi
 if ((after != before)); then echo "FAIL: DDS traffic left the host's loopback"; fail=1; fi
 
+scenario=$(cd "$(dirname "$0")/../flight" && pwd)/short_lockstep.yaml
+composed=$(cd "$procs/../deployments" && pwd)/sim_composed.yaml
+rec=$(mktemp --suffix .mcap)
+before=$(tx)
+out=$(ip netns exec "$a" "$mav" fly "$scenario" --deploy "$composed" --record "$rec" --domain "$domain" 2>&1) \
+  || { echo "$out" | tail -20; echo "FAIL: the recorded flight failed"; fail=1; }
+after=$(tx)
+bytes=$(stat -c %s "$rec")
+rm -f "$rec"
+echo "recorded flight: $bytes bytes recorded, $((after - before)) packets sent on the external veth"
+if ((bytes < 1000000)); then echo "FAIL: the recorder recorded (almost) nothing"; fail=1; fi
+if ((after != before)); then echo "FAIL: the flight's or the recorder's DDS traffic left the host's loopback"; fail=1; fi
+
 before=$(tx)
 ip netns exec "$b" "$mav" run "$procs/demo_monitor.yaml" --domain "$domain" --profile mavstack_network \
   >"/tmp/mavstack_net_$$.log" 2>&1 &
@@ -51,4 +66,4 @@ echo "network profile across the veth: ${received:-0} samples received, $((after
 if [[ -z $received || $received -lt 1000 ]]; then echo "FAIL: no data across the namespaces"; fail=1; fi
 if ((after - before < 100)); then echo "FAIL: expected the network profile to use the veth"; fail=1; fi
 if ((fail)); then echo "0 passed, 1 failed"; exit 1; fi
-echo "network confinement: 2 checks passed"
+echo "network confinement: 3 checks passed"
