@@ -1,5 +1,7 @@
 #include "fly_command.hpp"
 
+#include "spawn_self.hpp"
+
 #include <signal.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -285,20 +287,12 @@ int run_fly(const std::vector<std::string>& in, const std::atomic<bool>& stop) {
     rec->start();
   }
 
-  const pid_t launcher = fork();
-  if (launcher == 0) {
-    setpgid(0, 0);
-    std::vector<std::string> argv{"mav", "launch", scenario.deployment, "--domain", std::to_string(domain)};
-    for (const auto& t : sets) {
-      argv.push_back("--set");
-      argv.push_back(t);
-    }
-    std::vector<char*> cargv;
-    for (auto& a : argv) cargv.push_back(a.data());
-    cargv.push_back(nullptr);
-    execv("/proc/self/exe", cargv.data());
-    _exit(127);
+  std::vector<std::string> launch_argv{"mav", "launch", scenario.deployment, "--domain", std::to_string(domain)};
+  for (const auto& t : sets) {
+    launch_argv.push_back("--set");
+    launch_argv.push_back(t);
   }
+  const pid_t launcher = spawn_self(launch_argv, true);
   const auto wall_end = std::chrono::steady_clock::now() + std::chrono::duration<double>(scenario.timeout_s);
   const auto wait_for = [&](std::unique_lock<std::mutex>& lock, auto predicate, double wall_s) {
     const auto until = std::min(wall_end, std::chrono::steady_clock::now() + std::chrono::duration<double>(wall_s));

@@ -1,5 +1,7 @@
 #include "launch_command.hpp"
 
+#include "spawn_self.hpp"
+
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -35,25 +37,14 @@ std::string components_of(const runtime::ProcessSpec& spec) {
 }
 
 pid_t spawn_process(const runtime::DeployedProcess& p, int domain) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    setpgid(0, 0);  // a terminal's Ctrl-C reaches the launcher, which forwards it once
-    const std::string d = std::to_string(domain);
-    std::vector<std::string> argv{"mav", "run", p.file, "--domain", d};
-    for (const auto& c : p.spec.components) {
-      for (const auto& o : c.overrides) {  // each process gets the overrides of its own components
-        argv.push_back("--set");
-        argv.push_back(o);
-      }
+  std::vector<std::string> argv{"mav", "run", p.file, "--domain", std::to_string(domain)};
+  for (const auto& c : p.spec.components) {
+    for (const auto& o : c.overrides) {  // each process gets the overrides of its own components
+      argv.push_back("--set");
+      argv.push_back(o);
     }
-    std::vector<char*> cargv;
-    for (auto& a : argv) cargv.push_back(a.data());
-    cargv.push_back(nullptr);
-    execv("/proc/self/exe", cargv.data());
-    std::perror("execl");
-    _exit(127);
   }
-  return pid;
+  return spawn_self(argv, true);
 }
 
 std::string exit_text(int status) {

@@ -27,6 +27,7 @@
 #include "report_command.hpp"
 #include "replay_command.hpp"
 #include "traj_command.hpp"
+#include "spawn_self.hpp"
 #include "sysid_command.hpp"
 
 namespace {
@@ -185,18 +186,7 @@ int cmd_check(const std::vector<std::string>& args) {
   return 0;
 }
 
-pid_t spawn(const std::vector<std::string>& argv) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    std::vector<char*> cargv;
-    for (const auto& a : argv) cargv.push_back(const_cast<char*>(a.c_str()));
-    cargv.push_back(nullptr);
-    execv("/proc/self/exe", cargv.data());
-    std::perror("execv");
-    _exit(127);
-  }
-  return pid;
-}
+pid_t spawn(const std::vector<std::string>& argv) { return mavstack::tools::spawn_self(argv, false); }
 
 int cmd_demo(std::vector<std::string> args) {
   int domain = mavstack::dds::default_domain_id();
