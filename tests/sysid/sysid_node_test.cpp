@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <mutex>
+#include <vector>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -12,6 +14,8 @@
 #include "mavstack/allocation/geometry_registry.hpp"
 #include "mavstack/config/config_node.hpp"
 #include "mavstack/dds/endpoint.hpp"
+#include "mavstack/msg/control.h"
+#include "mavstack/msg/status.h"
 #include "mavstack/runtime/process.hpp"
 #include "mavstack/sim/sim_config.hpp"
 #include "mavstack/sysid/excitation.hpp"
@@ -71,6 +75,82 @@ TEST(SysidNode, IdentifiesKFromStreamedExcitation) {
     EXPECT_NEAR((*identified.lumped_k)[i] / truth[i], 1.0, 0.03) << "k[" << i << "]";
   }
   std::filesystem::remove(out);
+}
+
+// Component "excitation": inside the named flight phase each command gets exactly the scenario's
+// excitation rate (excitation_rate_B) and thrust offset at t = stamp - phase start; outside it, and for
+// fallback commands, commands pass unchanged; stamps are kept.
+TEST(ExcitationNode, AddsTheExcitationInsideThePhaseOnly) {
+  constexpr int kDomain = 107;
+  const std::string exc = std::string(MAVSTACK_SOURCE_DIR) + "/deploy/scenarios/excitation.yaml";
+  test::HostedProcess host("process: {name: exc, domain_id: 107}\ncomponents:\n  - {name: excitation, type: excitation,"
+                           " config: {excitation_file: " + exc + ", phase: excitation, output_suffix: /excited}}\n");
+  dds::ParticipantOptions o;
+  o.domain_id = kDomain;
+  o.name = "outer_loop_stand_in";
+  dds::Participant p(o);
+  std::mutex m;
+  std::vector<msg::RateThrustCommand> got;
+  dds::Reader<msg::RateThrustCommand> excited(p, "rate_thrust_command", [&](const msg::RateThrustCommand& c, const dds::SampleInfo&) {
+    std::lock_guard<std::mutex> lock(m);
+    got.push_back(c);
+  }, dds::EndpointOptions{"/excited", ""});
+  dds::Writer<msg::RateThrustCommand> commands(p, "rate_thrust_command");
+  dds::Writer<msg::FlightPhase> phases(p, "flight_phase");
+  ASSERT_TRUE(commands.wait_for_matched(1, 15.0));
+  ASSERT_TRUE(phases.wait_for_matched(1, 15.0));
+  ASSERT_TRUE(excited.wait_for_matched(1, 15.0));
+
+  constexpr std::uint64_t kStart = 10'000'000'000ull, kEnd = 40'000'000'000ull;
+  msg::FlightPhase other, phase;
+  other.name("hover");
+  other.start_ns(0);
+  other.end_ns(kStart);
+  phase.name("excitation");
+  phase.start_ns(kStart);
+  phase.end_ns(kEnd);
+  phases.publish(other);
+  phases.publish(phase);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // reliable: delivered in order, before the commands
+
+  // Before the phase, at 3.2 s (roll chirp) and 12.5 s (pitch) into it, a fallback, and after it.
+  const std::vector<std::pair<std::uint64_t, std::uint32_t>> in{
+      {kStart - 1'000'000'000ull, 0}, {kStart + 3'200'000'000ull, 0}, {kStart + 12'500'000'000ull, 0},
+      {kStart + 13'000'000'000ull, msg::CONTROL_FALLBACK}, {kEnd + 1'000'000ull, 0}};
+  for (const auto& [stamp, flags] : in) {
+    msg::RateThrustCommand c;
+    c.header().stamp_ns(stamp);
+    c.w_cmd_B({0.1, -0.2, 0.05});
+    c.thrust_m_s2(9.81);
+    c.status_flags(flags);
+    commands.publish(c);
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  for (int i = 0; i < 200; ++i) {
+    {
+      std::lock_guard<std::mutex> lock(m);
+      if (got.size() >= in.size()) break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  std::lock_guard<std::mutex> lock(m);
+  ASSERT_EQ(got.size(), in.size());
+  const sysid::ExcitationScenario scenario = sysid::load_excitation_file(exc);
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    const msg::RateThrustCommand& c = got[i];
+    ASSERT_EQ(c.header().stamp_ns(), in[i].first);
+    const bool inside = i == 1 || i == 2;
+    const double t = static_cast<double>(in[i].first - kStart) * 1e-9;
+    const Eigen::Vector3d w = inside ? sysid::excitation_rate_B(scenario, t) : Eigen::Vector3d::Zero();
+    const double dT = inside ? sysid::excitation_thrust_offset(scenario, t) : 0.0;
+    EXPECT_EQ(c.w_cmd_B()[0], 0.1 + w.x()) << i;
+    EXPECT_EQ(c.w_cmd_B()[1], -0.2 + w.y()) << i;
+    EXPECT_EQ(c.w_cmd_B()[2], 0.05 + w.z()) << i;
+    EXPECT_EQ(c.thrust_m_s2(), 9.81 + dT) << i;
+    if (inside) {
+      EXPECT_GT(w.norm(), 0.5) << "the chosen times must be excited, or the check cannot fail";
+    }
+  }
 }
 }  // namespace
 }  // namespace mavstack
