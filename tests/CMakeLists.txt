@@ -32,6 +32,17 @@ add_test(NAME config_error.missing_file
 file(GLOB_RECURSE deploy_yaml CONFIGURE_DEPENDS ${MAVSTACK_SOURCE_DIR}/deploy/processes/*.yaml
      ${MAVSTACK_SOURCE_DIR}/deploy/vehicles/*.yaml ${MAVSTACK_SOURCE_DIR}/deploy/deployments/*.yaml)
 add_test(NAME deploy_files_validate COMMAND ${mav} check ${deploy_yaml})
+# Every shipped scenario (and the test scenarios) loads with its trajectories, deployment and overrides.
+file(GLOB scenario_yaml CONFIGURE_DEPENDS ${MAVSTACK_SOURCE_DIR}/deploy/scenarios/*.yaml
+     ${CMAKE_CURRENT_SOURCE_DIR}/flight/*.yaml ${CMAKE_CURRENT_SOURCE_DIR}/report/*.yaml ${CMAKE_CURRENT_SOURCE_DIR}/replay/short.yaml)
+# excitation.yaml is the identification excitation (mav sysid, the excitation component), not a flight.
+list(REMOVE_ITEM scenario_yaml ${MAVSTACK_SOURCE_DIR}/deploy/scenarios/excitation.yaml)
+foreach(f ${scenario_yaml})
+  get_filename_component(n ${f} NAME_WE)
+  get_filename_component(d ${f} DIRECTORY)
+  get_filename_component(d ${d} NAME)
+  add_test(NAME scenario_validates.${d}.${n} COMMAND ${mav} fly ${f} --check)
+endforeach()
 
 # The README's main job, briefly: two processes, messages flow (the monitor must see samples).
 add_test(NAME mav_demo_two_processes COMMAND ${mav} demo --domain 71)

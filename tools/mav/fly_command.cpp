@@ -192,20 +192,22 @@ std::vector<std::string> deployment_overrides(const Scenario& s, bool recording)
 int run_fly(const std::vector<std::string>& in, const std::atomic<bool>& stop) {
   std::vector<std::string> args = in;
   std::string deploy_override, domain_text, record_path;
-  bool json = false;
+  bool json = false, check_only = false;
   for (std::size_t i = 0; i < args.size();) {
     if ((args[i] == "--deploy" || args[i] == "--domain" || args[i] == "--record") && i + 1 < args.size()) {
       (args[i] == "--deploy" ? deploy_override : args[i] == "--domain" ? domain_text : record_path) = args[i + 1];
       args.erase(args.begin() + static_cast<long>(i), args.begin() + static_cast<long>(i) + 2);
-    } else if (args[i] == "--json") {
-      json = true;
+    } else if (args[i] == "--json" || args[i] == "--check") {
+      (args[i] == "--json" ? json : check_only) = true;
       args.erase(args.begin() + static_cast<long>(i));
     } else {
       ++i;
     }
   }
   if (args.size() != 1) {
-    std::fprintf(stderr, "usage: mav fly SCENARIO.yaml [--deploy DEPLOY.yaml] [--domain N] [--record FILE.mcap] [--json]\n");
+    std::fprintf(stderr,
+                 "usage: mav fly SCENARIO.yaml [--deploy DEPLOY.yaml] [--domain N] [--record FILE.mcap] [--json] [--check]\n"
+                 "  --check  validate the scenario, its trajectory files and its deployment with the overrides; fly nothing\n");
     return kExitConfig;
   }
   Scenario scenario;
@@ -225,6 +227,11 @@ int run_fly(const std::vector<std::string>& in, const std::atomic<bool>& stop) {
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "mav fly: %s: %s\n", args[0].c_str(), e.what());
     return kExitConfig;
+  }
+  if (check_only) {
+    std::printf("%s: ok (%zu phases, deployment %s, %zu overrides)\n", args[0].c_str(), scenario.phases.size(),
+                scenario.deployment.c_str(), sets.size());
+    return 0;
   }
   const int domain = domain_text.empty() ? dds::default_domain_id() : std::stoi(domain_text);
 
