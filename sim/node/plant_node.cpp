@@ -165,16 +165,14 @@ class PlantNode : public runtime::Component {
   }
 
   void run() {
-    if (config_.wait_for_readers > 0 &&
-        !imu_writer_.wait_for_matched(config_.wait_for_readers, config_.discovery_timeout_s)) {
-      log::warn(name_, "fewer than " + std::to_string(config_.wait_for_readers) + " imu readers after " +
-                           std::to_string(config_.discovery_timeout_s) + " s; starting anyway");
-    }
-    if (config_.wait_for_truth_readers > 0 &&
-        !truth_writer_.wait_for_matched(config_.wait_for_truth_readers, config_.discovery_timeout_s)) {
-      log::warn(name_, "fewer than " + std::to_string(config_.wait_for_truth_readers) + " ground_truth readers after " +
-                           std::to_string(config_.discovery_timeout_s) + " s; starting anyway");
-    }
+    const auto wait_for_readers = [&](const auto& writer, int count, const char* topic) {
+      if (count > 0 && !writer.wait_for_matched(count, config_.discovery_timeout_s)) {
+        log::warn(name_, "fewer than " + std::to_string(count) + " " + topic + " readers after " +
+                             std::to_string(config_.discovery_timeout_s) + " s; starting anyway");
+      }
+    };
+    wait_for_readers(imu_writer_, config_.wait_for_readers, "imu");
+    wait_for_readers(truth_writer_, config_.wait_for_truth_readers, "ground_truth");
     if (config_.mode == ClockMode::kLockstep && !command_reader_.wait_for_matched(1, config_.discovery_timeout_s)) {
       log::warn(name_, "no rotor_command writer matched: lockstep will time out on every step");
     }

@@ -171,36 +171,42 @@ TEST(ControlNodes, PositionControllerOutputEqualsCoreOnSameInput) {
   }
 }
 
+// A rate_controller process and this test's side of its four topics, matched.
+struct RateLoopRig {
+  RateLoopRig(int domain, const std::string& process_yaml) : node(process_yaml), p(participant_on(domain)) {}
+  bool matched() const {
+    return imu_writer.wait_for_matched(1, kTimeoutS) && cmd_writer.wait_for_matched(1, kTimeoutS) &&
+           state_writer.wait_for_matched(1, kTimeoutS) && reader.wait_for_matched(1, kTimeoutS);
+  }
+  HostedProcess node;
+  dds::Participant p;
+  Inbox<msg::AngularAccelThrust> outputs;
+  dds::Reader<msg::AngularAccelThrust> reader{
+      p, "angular_accel_thrust", [this](const msg::AngularAccelThrust& o, const dds::SampleInfo&) { outputs.put(o); }};
+  dds::Writer<msg::ImuSample> imu_writer{p, "imu"};
+  dds::Writer<msg::RateThrustCommand> cmd_writer{p, "rate_thrust_command"};
+  dds::Writer<msg::VehicleState> state_writer{p, "vehicle_state"};  // the state a command answers
+};
+
 // rate_controller: u = K_w (w_cmd - (gyro - bias)) with the latest command; without a fresh command,
 // the flagged fallback with hover thrust.
 TEST(ControlNodes, RateControllerAppliesGainsToBiasCorrectedRates) {
-  constexpr int kDomain = 67;
-  HostedProcess node("process: {name: rc, domain_id: 67}\n"
-                     "components: [{name: rc, type: rate_controller, config: {controller: {k_w: [20, 18, 8]}}}]\n");
-  dds::Participant p = participant_on(kDomain);
-  Inbox<msg::AngularAccelThrust> outputs;
-  dds::Reader<msg::AngularAccelThrust> reader(p, "angular_accel_thrust",
-                                              [&](const msg::AngularAccelThrust& o, const dds::SampleInfo&) { outputs.put(o); });
-  dds::Writer<msg::ImuSample> imu_writer(p, "imu");
-  dds::Writer<msg::RateThrustCommand> cmd_writer(p, "rate_thrust_command");
-  dds::Writer<msg::VehicleState> state_writer(p, "vehicle_state");
-  ASSERT_TRUE(imu_writer.wait_for_matched(1, kTimeoutS));
-  ASSERT_TRUE(cmd_writer.wait_for_matched(1, kTimeoutS));
-  ASSERT_TRUE(state_writer.wait_for_matched(1, kTimeoutS));
-  ASSERT_TRUE(reader.wait_for_matched(1, kTimeoutS));
+  RateLoopRig rig(67, "process: {name: rc, domain_id: 67}\n"
+                      "components: [{name: rc, type: rate_controller, config: {controller: {k_w: [20, 18, 8]}}}]\n");
+  ASSERT_TRUE(rig.matched());
 
   // No command yet: fallback, hover thrust (the default fallback_thrust, g).
   // (Best effort: resend, new stamps, until the node's side of the match delivers one.)
   msg::ImuSample imu;
   imu.gyro_B({0.5, -0.25, 1.0});
-  for (int i = 0; i < 500 && outputs.items().empty(); ++i) {
+  for (int i = 0; i < 500 && rig.outputs.items().empty(); ++i) {
     imu.header().stamp_ns(900'000'000ull + static_cast<std::uint64_t>(i) * 100'000ull);
-    imu_writer.publish(imu);
-    outputs.wait_for(1, 0.01);
+    rig.imu_writer.publish(imu);
+    rig.outputs.wait_for(1, 0.01);
   }
-  ASSERT_FALSE(outputs.items().empty());
-  EXPECT_NE(outputs.items()[0].status_flags() & msg::CONTROL_FALLBACK, 0u);
-  EXPECT_EQ(outputs.items()[0].thrust_m_s2(), rate_control::RateControllerConfig{}.fallback_thrust);
+  ASSERT_FALSE(rig.outputs.items().empty());
+  EXPECT_NE(rig.outputs.items()[0].status_flags() & msg::CONTROL_FALLBACK, 0u);
+  EXPECT_EQ(rig.outputs.items()[0].thrust_m_s2(), rate_control::RateControllerConfig{}.fallback_thrust);
 
   // The node reads the three topics on different threads and best effort may drop any sample: send
   // state, command and IMU sample together, with new stamps, until an output reflects command and bias.
@@ -213,19 +219,19 @@ TEST(ControlNodes, RateControllerAppliesGainsToBiasCorrectedRates) {
   for (int i = 0; i < 300 && !ok; ++i) {
     const std::uint64_t t = 1'002'000'000ull + static_cast<std::uint64_t>(i) * 1'000'000ull;
     s.header().stamp_ns(t - 500'000ull);
-    state_writer.publish(s);
+    rig.state_writer.publish(s);
     c.header().stamp_ns(t - 1'000'000ull);
-    cmd_writer.publish(c);
+    rig.cmd_writer.publish(c);
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
     imu.header().stamp_ns(t);
-    const std::size_t before = outputs.items().size();
-    imu_writer.publish(imu);
-    if (!outputs.wait_for(before + 1, 0.05)) continue;
-    const msg::AngularAccelThrust o = outputs.items().back();
+    const std::size_t before = rig.outputs.items().size();
+    rig.imu_writer.publish(imu);
+    if (!rig.outputs.wait_for(before + 1, 0.05)) continue;
+    const msg::AngularAccelThrust o = rig.outputs.items().back();
     ok = o.status_flags() == 0u && o.thrust_m_s2() == 10.5 && o.w_dot_cmd_B()[0] == 20.0 * (1.0 - 0.375);
   }
   ASSERT_TRUE(ok) << "no output with command and bias applied";
-  const msg::AngularAccelThrust o = outputs.items().back();
+  const msg::AngularAccelThrust o = rig.outputs.items().back();
   EXPECT_EQ(o.w_dot_cmd_B()[1], 18.0 * (2.0 - (-0.25 - 0.25)));
   EXPECT_EQ(o.w_dot_cmd_B()[2], 8.0 * (-1.0 - (1.0 + 0.5)));
 }
@@ -233,20 +239,9 @@ TEST(ControlNodes, RateControllerAppliesGainsToBiasCorrectedRates) {
 // Command trigger (lockstep): the output answers the command with the IMU sample and the state of the
 // command's stamp, not with a newer sample that arrived meanwhile.
 TEST(ControlNodes, RateControllerCommandTriggerUsesTheAnsweredImuSample) {
-  constexpr int kDomain = 70;
-  HostedProcess node("process: {name: rct, domain_id: 70}\n"
-                     "components: [{name: rc, type: rate_controller, config: {trigger: command}}]\n");
-  dds::Participant p = participant_on(kDomain);
-  Inbox<msg::AngularAccelThrust> outputs;
-  dds::Reader<msg::AngularAccelThrust> reader(p, "angular_accel_thrust",
-                                              [&](const msg::AngularAccelThrust& o, const dds::SampleInfo&) { outputs.put(o); });
-  dds::Writer<msg::ImuSample> imu_writer(p, "imu");
-  dds::Writer<msg::RateThrustCommand> cmd_writer(p, "rate_thrust_command");
-  dds::Writer<msg::VehicleState> state_writer(p, "vehicle_state");  // the state the command answers (zero bias)
-  ASSERT_TRUE(imu_writer.wait_for_matched(1, kTimeoutS));
-  ASSERT_TRUE(state_writer.wait_for_matched(1, kTimeoutS));
-  ASSERT_TRUE(cmd_writer.wait_for_matched(1, kTimeoutS));
-  ASSERT_TRUE(reader.wait_for_matched(1, kTimeoutS));
+  RateLoopRig rig(70, "process: {name: rct, domain_id: 70}\n"
+                      "components: [{name: rc, type: rate_controller, config: {trigger: command}}]\n");
+  ASSERT_TRUE(rig.matched());
   const rate_control::RateControllerConfig defaults;
   msg::ImuSample answered, newer;
   answered.gyro_B({0.25, 0.0, 0.0});
@@ -259,17 +254,17 @@ TEST(ControlNodes, RateControllerCommandTriggerUsesTheAnsweredImuSample) {
     const std::uint64_t t = 1'000'000'000ull + static_cast<std::uint64_t>(i) * 1'000'000ull;
     answered.header().stamp_ns(t);
     newer.header().stamp_ns(t + 500'000ull);
-    imu_writer.publish(answered);
-    imu_writer.publish(newer);
+    rig.imu_writer.publish(answered);
+    rig.imu_writer.publish(newer);
     msg::VehicleState s = state_at(t);
     s.gyro_bias_B({0.0, 0.0, 0.0});
-    state_writer.publish(s);
+    rig.state_writer.publish(s);
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
     c.header().stamp_ns(t);
-    const std::size_t before = outputs.items().size();
-    cmd_writer.publish(c);
-    if (!outputs.wait_for(before + 1, 0.05)) continue;
-    for (const auto& o : outputs.items()) {
+    const std::size_t before = rig.outputs.items().size();
+    rig.cmd_writer.publish(c);
+    if (!rig.outputs.wait_for(before + 1, 0.05)) continue;
+    for (const auto& o : rig.outputs.items()) {
       if (o.header().stamp_ns() == t && o.status_flags() == 0u) {
         EXPECT_EQ(o.w_dot_cmd_B()[0], defaults.k_w.x() * (1.0 - 0.25));
         EXPECT_EQ(o.thrust_m_s2(), 10.0);

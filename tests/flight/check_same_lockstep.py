@@ -60,8 +60,9 @@ def main():
         if "not deterministic" in run.stderr:
             print("FAIL: the runner reports a late phase start:\n" + run.stderr[-2000:])
             return 1
-        recs.append(positions(rec)[0])
-        phases.append(positions(rec)[1])
+        rec_positions, rec_phases = positions(rec)
+        recs.append(rec_positions)
+        phases.append(rec_phases)
         # Per-phase RMS from the recording (complete), not mav fly's own best-effort ground-truth reader.
         rep = subprocess.run([mav, "report", rec, "--json", "--out", rec + "_report"], capture_output=True, text=True,
                              timeout=300)

@@ -333,15 +333,15 @@ int run_fly(const std::vector<std::string>& in, const std::atomic<bool>& stop) {
   // this process reacts: each request is stamped with its phase's start (the service starts the trajectory
   // there) and sent once the previous trajectory has finished moving, i.e. during the previous phase's
   // settle or hover time, before its start.
-  // The first phase starts this long after the estimator's first ok state: a fixed point in simulated
-  // time, so that two lockstep flights of one scenario are the same flight (deployment-independent).
-  constexpr double kLeadS = 2.0;  // at least; whole seconds
+  // The first phase starts on the first whole second at least kLeadS after the estimator's first ok state
+  // (whole: this runner's best-effort reader may miss the first ok states), a point in simulated time that
+  // makes two lockstep flights of one scenario the same flight, whatever the deployment.
+  constexpr std::uint64_t kLeadS = 2;
   std::uint64_t next_start = 0;
   std::uint64_t motion_end = 0;   // end of the last trajectory's motion
   {
     std::lock_guard<std::mutex> lock(flight.m);
-    // On a whole second: the runner's best-effort reader may miss the estimator's first ok states.
-    next_start = (flight.state_ok_ns / 1'000'000'000ull + static_cast<std::uint64_t>(kLeadS) + 1) * 1'000'000'000ull;
+    next_start = (flight.state_ok_ns / 1'000'000'000ull + kLeadS + 1) * 1'000'000'000ull;
     if (flight.truth_ns + 100'000'000ull >= next_start) {  // the waits above took longer (real time, slow start)
       std::fprintf(stderr, "[warn] [fly] first phase starts late (t = %.3f s): not deterministic\n",
                    static_cast<double>(flight.truth_ns) * 1e-9);

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <filesystem>
 #include <mutex>
+#include <optional>
 
 #include "mavstack/config/config_node.hpp"
 #include "mavstack/dds/endpoint.hpp"
@@ -46,7 +47,6 @@ class RateControlNode : public runtime::Component {
                         std::lock_guard<std::mutex> lock(mutex_);
                         terms_ = estimator_terms(s);
                         terms_stamp_ = s.header().stamp_ns();
-                        have_state_ = true;
                         if (trigger_ == RateTrigger::kCommand) answer_if_complete_locked();
                       }),
         imu_reader_(ctx.participant, "imu", [this](const msg::ImuSample& imu, const dds::SampleInfo&) { on_imu(imu); }) {}
@@ -76,7 +76,8 @@ class RateControlNode : public runtime::Component {
     last_imu_stamp_ = stamp;
     recent_imu_[next_imu_++ % recent_imu_.size()] = imu;
     // A silent outer loop or a lost state is answered with what there is at the second re-send (the plant
-    // steps on after its retries); never earlier, which would race the command or state of this step.
+    // re-sends lockstep_retries times, 2 by default, then steps on); never earlier, which would race the
+    // command or the state of this very step.
     if (resends_ >= 2 && !answered_locked(stamp)) return compute_locked(imu);
     answer_if_complete_locked();
   }
@@ -86,13 +87,13 @@ class RateControlNode : public runtime::Component {
   // does not depend on delivery order (one process or several give the same flight).
   void answer_if_complete_locked() {
     if (!command_.present || answered_locked(command_.stamp_ns)) return;
-    if (!have_state_ || terms_stamp_ < command_.stamp_ns) return;
+    if (!terms_stamp_ || *terms_stamp_ < command_.stamp_ns) return;
     for (const msg::ImuSample& imu : recent_imu_) {
       if (imu.header().stamp_ns() == command_.stamp_ns) return compute_locked(imu);
     }
   }
 
-  bool answered_locked(std::uint64_t stamp) const { return have_output_ && stamp <= last_output_stamp_; }
+  bool answered_locked(std::uint64_t stamp) const { return last_output_stamp_ && stamp <= *last_output_stamp_; }
 
   void compute_locked(const msg::ImuSample& imu) {
     const std::uint64_t stamp = imu.header().stamp_ns();
@@ -104,7 +105,6 @@ class RateControlNode : public runtime::Component {
     msg::AngularAccelThrust m = to_msg(out, imu.header(), fallback);
     output_writer_.publish(m);
     last_output_stamp_ = stamp;
-    have_output_ = true;
     ++updates_;
   }
 
@@ -114,14 +114,12 @@ class RateControlNode : public runtime::Component {
   std::mutex mutex_;  // guards everything below and the core calls
   StampedRateCommand command_;
   EstimatorTerms terms_;
-  std::uint64_t terms_stamp_{0};     // stamp of the state terms_ came from
-  bool have_state_{false};
+  std::optional<std::uint64_t> terms_stamp_;  // stamp of the state terms_ came from
   std::uint64_t last_imu_stamp_{0};  // command trigger: a repeat is the plant re-sending its step
   int resends_{0};
   std::array<msg::ImuSample, 16> recent_imu_{};  // command trigger: the samples awaiting their answer
   std::size_t next_imu_{0};
-  std::uint64_t last_output_stamp_{0};
-  bool have_output_{false};  // stamp 0 is a valid first step
+  std::optional<std::uint64_t> last_output_stamp_;  // none yet (stamp 0 is a valid first step)
   std::atomic<std::uint64_t> updates_{0}, fallbacks_{0};
   dds::Writer<msg::AngularAccelThrust> output_writer_;
   dds::Reader<msg::RateThrustCommand> command_reader_;  // readers last: destroyed first

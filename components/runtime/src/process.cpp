@@ -51,7 +51,7 @@ ConfigOverride parse_override(const std::string& text) {
   }
   if (parts.size() < 2) throw bad("no key after the component name");
   for (const auto& p : parts) {
-    if (p.empty() || !(p == "*" || is_identifier(p))) throw bad("'" + p + "' is not a name");
+    if (p != "*" && !is_identifier(p)) throw bad("'" + p + "' is not a name");
   }
   if (o.value.empty()) throw bad("empty value");
   o.component = parts.front();
@@ -86,15 +86,18 @@ config::ConfigNode apply_overrides(const config::ConfigNode& config, const std::
 }
 
 void check_overrides_applied(const std::vector<ConfigOverride>& overrides, const std::vector<const ProcessSpec*>& specs) {
+  std::vector<const ComponentSpec*> components;
   std::vector<std::string> names;
-  for (const ConfigOverride& o : overrides) {
-    bool used = false;
-    for (const ProcessSpec* s : specs) {
-      for (const ComponentSpec& c : s->components) {
-        used = used || std::find(c.overrides.begin(), c.overrides.end(), o.text) != c.overrides.end();
-        if (names.size() < 64) names.push_back(c.name);
-      }
+  for (const ProcessSpec* s : specs) {
+    for (const ComponentSpec& c : s->components) {
+      components.push_back(&c);
+      names.push_back(c.name);
     }
+  }
+  for (const ConfigOverride& o : overrides) {
+    const bool used = std::any_of(components.begin(), components.end(), [&](const ComponentSpec* c) {
+      return std::find(c->overrides.begin(), c->overrides.end(), o.text) != c->overrides.end();
+    });
     if (!used) {
       throw std::invalid_argument("--set " + o.text + ": " +
                                   (o.component == "*" ? "no component has the key '" + o.keys.front() + "'"

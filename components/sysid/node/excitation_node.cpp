@@ -52,9 +52,9 @@ class ExcitationNode : public runtime::Component {
     msg::RateThrustCommand out = c;
     const std::uint64_t stamp = c.header().stamp_ns();
     const std::uint64_t start = start_ns_.load(), end = end_ns_.load();
-    const double t = static_cast<double>(stamp - start) * 1e-9;
+    const double t = stamp >= start ? static_cast<double>(stamp - start) * 1e-9 : -1.0;
     // Fallback commands (no valid state) are passed on untouched: never excite a vehicle the loop lost.
-    if (stamp >= start && stamp < end && t <= config_.scenario.duration_s && (c.status_flags() & msg::CONTROL_FALLBACK) == 0u) {
+    if (t >= 0.0 && stamp < end && t <= config_.scenario.duration_s && (c.status_flags() & msg::CONTROL_FALLBACK) == 0u) {
       const Eigen::Vector3d w = excitation_rate_B(config_.scenario, t);
       out.w_cmd_B({c.w_cmd_B()[0] + w.x(), c.w_cmd_B()[1] + w.y(), c.w_cmd_B()[2] + w.z()});
       out.thrust_m_s2(c.thrust_m_s2() + excitation_thrust_offset(config_.scenario, t));

@@ -144,12 +144,6 @@ double excitation_thrust_offset(const ExcitationScenario& s, double t) {
   return envelope(tau, e.duration_s, e.ramp_s) * e.amplitude_m_s2 * std::sin(2.0 * kPi * e.frequency_hz * tau);
 }
 
-Eigen::Matrix3d ExcitationController::excitation_attitude(double t) const {
-  return sysid::excitation_attitude(scenario_, t);
-}
-Eigen::Vector3d ExcitationController::excitation_rate_B(double t) const { return sysid::excitation_rate_B(scenario_, t); }
-double ExcitationController::thrust_offset(double t) const { return excitation_thrust_offset(scenario_, t); }
-
 sim::RotorCommand ExcitationController::update(const sim::GroundTruth& g) const {
   const double t = static_cast<double>(g.stamp_ns) * 1e-9;
   const Eigen::Vector3d g_W(0.0, 0.0, model_.gravity_m_s2);
@@ -159,17 +153,17 @@ sim::RotorCommand ExcitationController::update(const sim::GroundTruth& g) const 
   const Eigen::Vector3d y_des = z_des.cross(Eigen::Vector3d::UnitX()).normalized();  // yaw 0
   Eigen::Matrix3d R_des;
   R_des << y_des.cross(z_des), y_des, z_des;
-  const Eigen::Matrix3d R_ref = R_des * excitation_attitude(t);
+  const Eigen::Matrix3d R_ref = R_des * excitation_attitude(scenario_, t);
   const Eigen::Matrix3d E = 0.5 * (R_ref.transpose() * R - R.transpose() * R_ref);
   const Eigen::Vector3d e_R(E(2, 1), E(0, 2), E(1, 0));
   const double h = kDifferenceStep;
-  const Eigen::Vector3d w_ref = excitation_rate_B(t);
-  const Eigen::Vector3d w_dot_ref = (excitation_rate_B(t + h) - excitation_rate_B(t - h)) / (2.0 * h);
+  const Eigen::Vector3d w_ref = excitation_rate_B(scenario_, t);
+  const Eigen::Vector3d w_dot_ref = (excitation_rate_B(scenario_, t + h) - excitation_rate_B(scenario_, t - h)) / (2.0 * h);
   const Eigen::Vector3d e_w = g.w_B - R.transpose() * R_ref * w_ref;
   const Eigen::Matrix3d& I = model_.inertia_kgm2;
   const Eigen::Vector3d torque =
       I * (w_dot_ref - kAttitudeGain.cwiseProduct(e_R) - kRateGain.cwiseProduct(e_w)) + g.w_B.cross(I * g.w_B);
-  const double force = model_.mass_kg * (a_des.dot(R.col(2)) + thrust_offset(t));
+  const double force = model_.mass_kg * (a_des.dot(R.col(2)) + excitation_thrust_offset(scenario_, t));
   const double n2_min = model_.rotor_speed_min_rad_s * model_.rotor_speed_min_rad_s;
   const double n2_max = model_.rotor_speed_max_rad_s * model_.rotor_speed_max_rad_s;
   // Saturation keeps the thrust and scales the torque down (all axes together): clamping each

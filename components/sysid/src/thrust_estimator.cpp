@@ -116,20 +116,24 @@ ThrustFit ThrustEstimator::solve(double k_start) const {
   int iteration = 0;
   // Gauss-Newton on e_i = r_i / sqrt(D_i), r_i = y_i - kappa x_i - b, D_i = var_y + kappa^2 v_i
   // (x_i, v_i: s~_i and v_i in units of s0): J(k_T, b) = sum e_i^2 of the class comment.
+  // Residual e_i and its gradient j_i; de/dkappa includes the kappa-dependence of D_i (the regressor
+  // noise enters through k_T).
+  const auto residual = [&](const Sample& p, Eigen::Vector2d* j) {
+    const double x = p.s / s0;
+    const double v = p.var_s / s0_squared;
+    const double d = var_y + theta[0] * theta[0] * v;
+    const double inv_sqrt_d = 1.0 / std::sqrt(d);
+    const double r = p.y - theta[0] * x - theta[1];
+    *j = Eigen::Vector2d(-x * inv_sqrt_d - r * theta[0] * v * inv_sqrt_d / d, bias ? -inv_sqrt_d : 0.0);
+    return r * inv_sqrt_d;
+  };
   for (iteration = 1; iteration <= config_.max_iterations; ++iteration) {
     jtj.setZero();
     Eigen::Vector2d jte = Eigen::Vector2d::Zero();
     chi2 = 0.0;
     for (const Sample& p : samples_) {
-      const double x = p.s / s0;
-      const double v = p.var_s / s0_squared;
-      const double d = var_y + theta[0] * theta[0] * v;
-      const double inv_sqrt_d = 1.0 / std::sqrt(d);
-      const double r = p.y - theta[0] * x - theta[1];
-      const double e = r * inv_sqrt_d;
-      // de/dkappa includes the kappa-dependence of D_i (the regressor noise enters through k_T).
-      const Eigen::Vector2d j(-x * inv_sqrt_d - r * theta[0] * v * inv_sqrt_d / d,
-                              bias ? -inv_sqrt_d : 0.0);
+      Eigen::Vector2d j;
+      const double e = residual(p, &j);
       jtj += j * j.transpose();
       jte += j * e;
       chi2 += e * e;
@@ -157,13 +161,9 @@ ThrustFit ThrustEstimator::solve(double k_start) const {
   Eigen::Vector2d block = Eigen::Vector2d::Zero();
   std::size_t in_block = 0;
   for (const Sample& p : samples_) {
-    const double x = p.s / s0;
-    const double v = p.var_s / s0_squared;
-    const double d = var_y + theta[0] * theta[0] * v;
-    const double inv_sqrt_d = 1.0 / std::sqrt(d);
-    const double r = p.y - theta[0] * x - theta[1];
-    const Eigen::Vector2d j(-x * inv_sqrt_d - r * theta[0] * v * inv_sqrt_d / d, bias ? -inv_sqrt_d : 0.0);
-    block += j * (r * inv_sqrt_d);
+    Eigen::Vector2d j;
+    const double e = residual(p, &j);
+    block += j * e;
     if (++in_block == static_cast<std::size_t>(config_.block_samples)) {
       meat += block * block.transpose();
       block.setZero();

@@ -118,16 +118,18 @@ TEST(TimeAllocation, FifteenMetreSquareAtFourMetresReachesFourMetresPerSecond) {
   for (const auto& p : segment_peaks(r.trajectory)) EXPECT_GE(p[0], kTight * 4.0);
 }
 
+// One planning case of the tests below: waypoints [x, y, z, yaw], objective, limits.
+struct Case {
+  const char* name;
+  std::vector<Eigen::Vector4d> wps;
+  Objective o;
+  DerivativeLimits lim;
+};
+
 // Ordinary paths (the square for o = acceleration and jerk, evenly spaced collinear points, a fast
 // 3-D loop at 3.5 m/s with a jerk limit too): every limit holds and every segment's tightest limit
 // is within 1 % of reached.
 TEST(TimeAllocation, EverySegmentNearlyReachesItsTightestLimit) {
-  struct Case {
-    const char* name;
-    std::vector<Eigen::Vector4d> wps;
-    Objective o;
-    DerivativeLimits lim;
-  };
   const std::vector<Case> cases = {
       {"square_acceleration", kSquare, Objective::kAcceleration, limits(2.0, 2.5)},
       {"square_jerk", kSquare, Objective::kJerk, limits(2.0, 2.5)},
@@ -152,12 +154,6 @@ TEST(TimeAllocation, DivergentPathsConvergeToFeasibleTightTrajectories) {
   std::uniform_real_distribution<double> u(-5.0, 5.0);
   std::vector<Eigen::Vector4d> random32;
   for (int i = 0; i < 32; ++i) random32.emplace_back(u(rng), u(rng), u(rng) + 6.0, 0.0);
-  struct Case {
-    const char* name;
-    std::vector<Eigen::Vector4d> wps;
-    Objective o;
-    DerivativeLimits lim;
-  };
   const std::vector<Case> cases = {
       {"collinear_uneven", {{0, 0, 1, 0}, {0.2, 0, 1, 0}, {3, 0, 1, 0}, {3.3, 0, 1, 0}, {8, 0, 1, 0}}, Objective::kJerk, limits(2.0, 2.5)},
       {"random32", random32, Objective::kJerk, limits(2.0, 2.5)},

@@ -237,53 +237,44 @@ ConfigNode ConfigNode::load_string(const std::string& text, const std::string& n
 
 namespace {
 // A new map holding base's entries and overlay's over them; untouched subtrees are shared, not copied,
-// so they keep their identity (and with it the name of the text they came from).
-YAML::Node merge_maps(const YAML::Node& base, const YAML::Node& overlay) {
+// so they keep their identity (and with it the name of the text they came from). The overlay's subtrees
+// that went in are appended to `grafted`.
+YAML::Node merge_maps(const YAML::Node& base, const YAML::Node& overlay, std::vector<YAML::Node>* grafted) {
   YAML::Node out(YAML::NodeType::Map);
+  const auto graft = [&](const std::string& key, const YAML::Node& value) {
+    out[key] = value;
+    grafted->push_back(value);
+  };
   if (base.IsMap()) {
     for (auto it = base.begin(); it != base.end(); ++it) {
-      const YAML::Node over = overlay[it->first.Scalar()];
+      const std::string& key = it->first.Scalar();
+      const YAML::Node over = overlay[key];
       if (!over) {
-        out[it->first.Scalar()] = it->second;
+        out[key] = it->second;
       } else if (over.IsMap() && it->second.IsMap()) {
-        out[it->first.Scalar()] = merge_maps(it->second, over);
+        out[key] = merge_maps(it->second, over, grafted);
       } else {
-        out[it->first.Scalar()] = over;
+        graft(key, over);
       }
     }
   }
   for (auto it = overlay.begin(); it != overlay.end(); ++it) {
-    if (!(base.IsMap() && base[it->first.Scalar()])) out[it->first.Scalar()] = it->second;
+    if (!(base.IsMap() && base[it->first.Scalar()])) graft(it->first.Scalar(), it->second);
   }
   return out;
-}
-
-void collect_overlay_roots(const YAML::Node& merged, const YAML::Node& overlay, std::vector<YAML::Node>* roots) {
-  for (auto it = merged.begin(); it != merged.end(); ++it) {
-    const YAML::Node over = overlay[it->first.Scalar()];
-    if (!over) continue;
-    if (it->second.is(over)) {
-      roots->push_back(it->second);
-    } else if (it->second.IsMap() && over.IsMap()) {
-      collect_overlay_roots(it->second, over, roots);
-    }
-  }
 }
 }  // namespace
 
 ConfigNode ConfigNode::merged(const ConfigNode& base, const ConfigNode& overlay) {
   if (!base.is_map() && !base.is_null()) base.fail("expected a map to apply settings to, got " + describe(base.node_));
   if (!overlay.is_map() && !overlay.is_null()) overlay.fail("expected a map, got " + describe(overlay.node_));
-  const YAML::Node tree = overlay.is_null() ? YAML::Node(base.node_) : merge_maps(base.node_, overlay.node_);
+  std::vector<YAML::Node> grafted;
+  const YAML::Node tree = overlay.is_null() ? YAML::Node(base.node_) : merge_maps(base.node_, overlay.node_, &grafted);
   ConfigNode out(tree, base.file_, base.path_, base.node_.Mark());
   auto grafts = std::make_shared<Grafts>();
   if (base.grafts_) *grafts = *base.grafts_;
   if (overlay.grafts_) grafts->insert(grafts->end(), overlay.grafts_->begin(), overlay.grafts_->end());
-  if (overlay.is_map()) {
-    std::vector<YAML::Node> roots;
-    collect_overlay_roots(tree, overlay.node_, &roots);
-    for (const YAML::Node& r : roots) grafts->emplace_back(r, overlay.file_of(r));
-  }
+  for (const YAML::Node& g : grafted) grafts->emplace_back(g, overlay.file_of(g));
   out.grafts_ = std::move(grafts);
   return out;
 }

@@ -73,10 +73,6 @@ class ExcitationController {
  public:
   ExcitationController(const sim::PlantModel& model, const ExcitationScenario& scenario);
   sim::RotorCommand update(const sim::GroundTruth& truth) const;
-  /// Excitation attitude offset R_exc at t (s), and its body rate (rad/s).
-  Eigen::Matrix3d excitation_attitude(double t_s) const;
-  Eigen::Vector3d excitation_rate_B(double t_s) const;
-  double thrust_offset(double t_s) const;  // m/s^2
 
  private:
   sim::PlantModel model_;
