@@ -207,5 +207,86 @@ TEST(Composition, TwoComponentsInOneProcessExchangeSamples) {
   EXPECT_EQ(max_seen_participants.load(), 1);
   EXPECT_TRUE(wait_until([&] { return status_components_mask.load() == 3; }, 5.0));
 }
+// Endpoints of one participant (components composed in one process) on a volatile topic: the reader gets
+// each sample once, the writer's own object (not deserialized), called in the writer's thread before
+// write() returns (no DDS copy on top), with the
+// publish time as source timestamp; a reader in another participant gets the same sample through DDS with
+// the same source timestamp, so latencies computed from either side agree.
+TEST(Composition, LocalReadersAreCalledInTheWritersThreadOnce) {
+  dds::Participant composed = make_participant(190, "composed");
+  dds::Participant remote = make_participant(190, "remote");
+  dds::Writer<msg::ImuSample> writer(composed, "imu");
+  std::mutex m;
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> local, far;  // (seq, source timestamp)
+  std::atomic<int> local_in_writer_thread{0};
+  std::atomic<const msg::ImuSample*> delivered{nullptr};
+  const std::thread::id writer_thread = std::this_thread::get_id();
+  dds::Reader<msg::ImuSample> local_reader(composed, "imu", [&](const msg::ImuSample& s, const dds::SampleInfo& i) {
+    if (std::this_thread::get_id() == writer_thread) ++local_in_writer_thread;
+    delivered = &s;
+    std::lock_guard<std::mutex> lock(m);
+    local.emplace_back(s.header().seq(), i.source_timestamp_ns);
+  });
+  dds::Reader<msg::ImuSample> remote_reader(remote, "imu", [&](const msg::ImuSample& s, const dds::SampleInfo& i) {
+    std::lock_guard<std::mutex> lock(m);
+    far.emplace_back(s.header().seq(), i.source_timestamp_ns);
+  });
+  ASSERT_TRUE(writer.wait_for_matched(2, kMatchTimeoutS));
+  ASSERT_TRUE(remote_reader.wait_for_matched(1, kMatchTimeoutS));
+  constexpr int kCount = 50;
+  for (int i = 0; i < kCount; ++i) {
+    msg::ImuSample s;
+    const std::size_t seen = [&] { std::lock_guard<std::mutex> lock(m); return local.size(); }();
+    writer.publish(s);
+    std::lock_guard<std::mutex> lock(m);
+    ASSERT_EQ(local.size(), seen + 1) << "delivered before write() returned";
+    ASSERT_EQ(delivered.load(), &s) << "the writer's object itself";
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  ASSERT_TRUE(wait_until([&] { std::lock_guard<std::mutex> l(m); return far.size() >= kCount; }, kMatchTimeoutS));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // time for a wrongly delivered DDS duplicate
+  std::lock_guard<std::mutex> lock(m);
+  ASSERT_EQ(local.size(), static_cast<std::size_t>(kCount));
+  EXPECT_EQ(local_in_writer_thread.load(), kCount);
+  EXPECT_EQ(local_reader.counters().samples, static_cast<std::uint64_t>(kCount));
+  ASSERT_EQ(far.size(), static_cast<std::size_t>(kCount));
+  for (int i = 0; i < kCount; ++i) {
+    EXPECT_EQ(local[i].first, static_cast<std::uint64_t>(i + 1));
+    EXPECT_EQ(far[i].first, local[i].first);
+    EXPECT_EQ(far[i].second, local[i].second) << "sample " << i + 1;
+    if (i > 0) EXPECT_GT(local[i].second, local[i - 1].second);
+  }
+}
+
+// A chain composed in one participant (a -> b -> c) runs as nested calls: the last stage has answered
+// before the first write() returns, and a transient-local topic still reaches a late local reader via DDS.
+TEST(Composition, ChainRunsNestedAndLatchedTopicsKeepTheirHistory) {
+  dds::Participant p = make_participant(191, "chain");
+  dds::Writer<msg::ImuSample> first(p, "imu");
+  dds::Writer<msg::ImuSample> second(p, "imu", {"/stage2", ""});
+  std::atomic<std::uint64_t> last_seq{0};
+  dds::Reader<msg::ImuSample> relay(p, "imu", [&](const msg::ImuSample& s, const dds::SampleInfo&) {
+    msg::ImuSample copy = s;
+    second.write(copy);
+  });
+  dds::Reader<msg::ImuSample> sink(p, "imu", [&](const msg::ImuSample& s, const dds::SampleInfo&) {
+    last_seq = s.header().seq();
+  }, {"/stage2", ""});
+  for (std::uint64_t k = 1; k <= 20; ++k) {
+    msg::ImuSample s;
+    first.publish(s);
+    ASSERT_EQ(last_seq.load(), k);
+  }
+  dds::Writer<msg::Trajectory> latched(p, "trajectory");
+  msg::Trajectory t;
+  t.trajectory_id(5);
+  latched.publish(t);
+  std::atomic<std::uint64_t> got{0};
+  dds::Reader<msg::Trajectory> late(p, "trajectory", [&](const msg::Trajectory& x, const dds::SampleInfo&) {
+    got = x.trajectory_id();
+  });
+  EXPECT_TRUE(wait_until([&] { return got.load() == 5; }, kMatchTimeoutS));
+}
+
 }  // namespace
 }  // namespace mavstack

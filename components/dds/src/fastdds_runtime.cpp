@@ -15,6 +15,7 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <fastdds/rtps/builtin/data/ReaderProxyData.h>
+#include <fastdds/rtps/common/WriteParams.h>
 #include <fastdds/rtps/builtin/data/WriterProxyData.h>
 #include <fastdds/rtps/participant/ParticipantDiscoveryInfo.h>
 #include <fastdds/rtps/reader/ReaderDiscoveryInfo.h>
@@ -22,6 +23,7 @@
 #include <fastrtps/attributes/PublisherAttributes.h>
 #include <fastrtps/xmlparser/XMLProfileManager.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -116,6 +118,44 @@ struct RemoteEndpoint {
   std::string qos;
 };
 
+// In-process delivery between the endpoints of one participant (one process, so the components composed in
+// it): a writer calls its local readers' callbacks directly, in its own thread and before its DDS write, so a
+// chain of composed components runs as nested calls without serialization, and the DDS writes (recorder,
+// other processes) come after the whole chain has answered. Each writer's DDS sample carries the time the
+// component published it as source timestamp. Readers drop the DDS copies of samples they already got.
+// Only volatile topics, and only between endpoints with the same QoS profile (they would match in DDS too):
+// a late-joining reader of a transient-local topic needs the DDS history.
+struct LocalSink {
+  std::mutex mutex;  // serializes callbacks of one reader (DDS listener and local writers)
+  bool alive{true};  // false once the reader is being destroyed
+  std::function<void(const void*, const SampleInfo&)> deliver;
+};
+
+struct LocalRoute {
+  struct Members {
+    std::vector<std::shared_ptr<LocalSink>> sinks;
+    std::vector<frtps::rtps::GUID_t> writers;
+  };
+  std::mutex mutex;  // guards the pointer; readers of the list take a snapshot
+  std::shared_ptr<const Members> members{std::make_shared<const Members>()};
+
+  std::shared_ptr<const Members> snapshot() {
+    std::lock_guard<std::mutex> lock(mutex);
+    return members;
+  }
+  template <class Edit>
+  void edit(Edit e) {
+    std::lock_guard<std::mutex> lock(mutex);
+    auto next = std::make_shared<Members>(*members);
+    e(*next);
+    members = std::move(next);
+  }
+  bool has_writer(const frtps::rtps::GUID_t& guid) {
+    const auto m = snapshot();
+    return std::find(m->writers.begin(), m->writers.end(), guid) != m->writers.end();
+  }
+};
+
 struct Participant::Impl : public fdds::DomainParticipantListener {
   fdds::DomainParticipant* participant{nullptr};
   fdds::Publisher* publisher{nullptr};
@@ -129,6 +169,14 @@ struct Participant::Impl : public fdds::DomainParticipantListener {
   std::map<std::string, fdds::Topic*> topics;                     // by DDS name
   std::map<std::string, std::vector<RemoteEndpoint>> remote;      // by DDS topic name
   std::vector<QosProblem> problems;
+  std::map<std::string, std::shared_ptr<LocalRoute>> routes;      // by DDS topic name + QoS profile
+
+  std::shared_ptr<LocalRoute> route_for(const std::string& dds_name, const std::string& profile) {
+    std::lock_guard<std::mutex> lock(mutex);
+    auto& r = routes[dds_name + '\n' + profile];
+    if (!r) r = std::make_shared<LocalRoute>();
+    return r;
+  }
 
   fdds::Topic* topic_for(const std::string& dds_name, const msg::TypeEntry& type) {
     std::lock_guard<std::mutex> lock(mutex);
@@ -330,6 +378,7 @@ struct WriterCore::Impl : public fdds::DataWriterListener {
   std::string profile;
   std::string local_qos;
   fdds::DataWriter* writer{nullptr};
+  std::shared_ptr<LocalRoute> route;  // null: DDS only
   MatchState state;
 
   void on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus& s) override {
@@ -364,16 +413,36 @@ WriterCore::WriterCore(Participant& participant, std::string_view topic_key, con
   if (w.writer == nullptr) {
     throw std::runtime_error("cannot create DataWriter on topic '" + w.dds_name + "' with profile '" + w.profile + "'");
   }
+  if (qos.durability().kind == fdds::VOLATILE_DURABILITY_QOS) {
+    w.route = w.participant->route_for(w.dds_name, w.profile);
+    const frtps::rtps::GUID_t guid = w.writer->guid();
+    w.route->edit([&](LocalRoute::Members& m) { m.writers.push_back(guid); });
+  }
 }
 
 WriterCore::~WriterCore() {
+  if (impl_->route) {
+    const frtps::rtps::GUID_t guid = impl_->writer->guid();
+    impl_->route->edit([&](LocalRoute::Members& m) { m.writers.erase(std::remove(m.writers.begin(), m.writers.end(), guid), m.writers.end()); });
+  }
   impl_->writer->set_listener(nullptr);
   impl_->participant->publisher->delete_datawriter(impl_->writer);
 }
 
 bool WriterCore::write(const void* sample) {
-  const bool ok = impl_->writer->write(const_cast<void*>(sample));
-  if (ok) ++impl_->state.samples;
+  Impl& w = *impl_;
+  frtps::rtps::WriteParams params;
+  frtps::rtps::Time_t::now(params.source_timestamp());  // the DDS clock, as for samples of other processes
+  if (w.route) {
+    const std::uint64_t t = to_ns(params.source_timestamp());
+    const auto members = w.route->snapshot();
+    for (const auto& sink : members->sinks) {
+      std::lock_guard<std::mutex> lock(sink->mutex);
+      if (sink->alive) sink->deliver(sample, SampleInfo{t, t});
+    }
+  }
+  const bool ok = w.writer->write(const_cast<void*>(sample), params);
+  if (ok) ++w.state.samples;
   return ok;
 }
 int WriterCore::matched() const { return impl_->state.get(); }
@@ -391,15 +460,17 @@ struct ReaderCore::Impl : public fdds::DataReaderListener {
   fdds::DataReader* reader{nullptr};
   fdds::TypeSupport type_support;
   void* buffer{nullptr};  // one sample, reused by the listener thread
-  std::mutex take_mutex;
   Callback callback;
+  std::shared_ptr<LocalSink> sink{std::make_shared<LocalSink>()};  // its mutex guards buffer and callback
+  std::shared_ptr<LocalRoute> route;                                 // null: DDS only
   MatchState state;
 
   void on_data_available(fdds::DataReader* r) override {
-    std::lock_guard<std::mutex> lock(take_mutex);
+    std::lock_guard<std::mutex> lock(sink->mutex);
     fdds::SampleInfo si;
     while (r->take_next_sample(buffer, &si) == ReturnCode_t::RETCODE_OK) {
       if (!si.valid_data) continue;
+      if (route && route->has_writer(si.sample_identity.writer_guid())) continue;  // delivered in-process already
       ++state.samples;
       callback(buffer, SampleInfo{to_ns(si.source_timestamp), to_ns(si.reception_timestamp)});
     }
@@ -444,12 +515,26 @@ ReaderCore::ReaderCore(Participant& participant, std::string_view topic_key, con
     r.type_support->deleteData(r.buffer);
     throw std::runtime_error("cannot create DataReader on topic '" + r.dds_name + "' with profile '" + r.profile + "'");
   }
+  if (qos.durability().kind == fdds::VOLATILE_DURABILITY_QOS) {
+    r.sink->deliver = [&r](const void* sample, const SampleInfo& info) {
+      ++r.state.samples;
+      r.callback(sample, info);
+    };
+    r.route = r.participant->route_for(r.dds_name, r.profile);
+    r.route->edit([&](LocalRoute::Members& m) { m.sinks.push_back(r.sink); });
+  }
 }
 
 ReaderCore::~ReaderCore() {
+  if (impl_->route) {
+    impl_->route->edit([&](LocalRoute::Members& m) {
+      m.sinks.erase(std::remove(m.sinks.begin(), m.sinks.end(), impl_->sink), m.sinks.end());
+    });
+  }
   impl_->reader->set_listener(nullptr);
   {
-    std::lock_guard<std::mutex> lock(impl_->take_mutex);  // a running callback finishes first
+    std::lock_guard<std::mutex> lock(impl_->sink->mutex);  // a running callback finishes first
+    impl_->sink->alive = false;
   }
   impl_->participant->subscriber->delete_datareader(impl_->reader);
   impl_->type_support->deleteData(impl_->buffer);

@@ -88,7 +88,9 @@ class Writer {
   std::uint64_t seq_{0};
 };
 
-/// Calls `callback` on the DDS listener thread for every received sample of a catalog topic.
+/// Calls `callback` for every received sample of a catalog topic: on the DDS listener thread, or, for a writer
+/// of the same participant on a volatile topic, in the writer's thread before its write() returns (see
+/// LocalRoute in src/fastdds_runtime.cpp). Callbacks of one reader never run concurrently.
 template <class T>
 class Reader {
  public:
