@@ -19,7 +19,8 @@ TypeEntry make_entry(const char* name, const char* family) {
       name, family, []() -> eprosima::fastdds::dds::TopicDataType* { return new PubSub(); },
       [](const void* s) -> const StampHeader& { return static_cast<const T*>(s)->header(); },
       [](void* s) -> StampHeader& { return static_cast<T*>(s)->header(); },
-      []() -> void* { return new T(); }, [](void* s) { delete static_cast<T*>(s); }};
+      []() -> void* { return new T(); }, [](void* s) { delete static_cast<T*>(s); },
+      [](const void* s) -> void* { return new T(*static_cast<const T*>(s)); }};
 }
 }  // namespace
 

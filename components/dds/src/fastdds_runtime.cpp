@@ -119,10 +119,10 @@ struct RemoteEndpoint {
 };
 
 // In-process delivery between the endpoints of one participant (one process, so the components composed in
-// it): a writer calls its local readers' callbacks directly, in its own thread and before its DDS write, so a
-// chain of composed components runs as nested calls without serialization, and the DDS writes (recorder,
-// other processes) come after the whole chain has answered. Each writer's DDS sample carries the time the
-// component published it as source timestamp. Readers drop the DDS copies of samples they already got.
+// it): a writer calls its local readers' callbacks directly, in its own thread, so a chain of composed
+// components runs as nested calls without serialization, and the DDS writes (recorder, other processes)
+// come after the whole chain has answered (DeferredWrite). Each DDS sample carries the time the component
+// published it as source timestamp. Readers drop the DDS copies of samples they already got.
 // Only volatile topics, and only between endpoints with the same QoS profile (they would match in DDS too):
 // a late-joining reader of a transient-local topic needs the DDS history.
 struct LocalSink {
@@ -130,6 +130,19 @@ struct LocalSink {
   bool alive{true};  // false once the reader is being destroyed
   std::function<void(const void*, const SampleInfo&)> deliver;
 };
+
+// Writes made inside a local delivery wait for the outermost write of the thread, so that no DDS write
+// (serialization, the recorder's UDP datagram, other processes' shared memory) delays the rest of the chain.
+struct DeferredWrite {
+  detail::WriterCore::Impl* writer;
+  void* sample;  // a copy, freed after the write
+  frtps::rtps::Time_t source_timestamp;
+};
+struct ThreadDelivery {
+  int depth{0};  // nested local deliveries on this thread
+  std::vector<DeferredWrite> deferred;
+};
+thread_local ThreadDelivery t_delivery;
 
 struct LocalRoute {
   struct Members {
@@ -379,7 +392,16 @@ struct WriterCore::Impl : public fdds::DataWriterListener {
   std::string local_qos;
   fdds::DataWriter* writer{nullptr};
   std::shared_ptr<LocalRoute> route;  // null: DDS only
+  const msg::TypeEntry* type{nullptr};
   MatchState state;
+
+  bool dds_write(const void* sample, const frtps::rtps::Time_t& source_timestamp) {
+    frtps::rtps::WriteParams params;
+    params.source_timestamp(source_timestamp);
+    const bool ok = writer->write(const_cast<void*>(sample), params);
+    if (ok) ++state.samples;
+    return ok;
+  }
 
   void on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus& s) override {
     state.set(s.current_count);
@@ -398,6 +420,7 @@ WriterCore::WriterCore(Participant& participant, std::string_view topic_key, con
     : impl_(std::make_unique<Impl>()) {
   Impl& w = *impl_;
   w.participant = &participant.impl();
+  w.type = &type;
   w.info = &checked_topic(topic_key, type);
   w.dds_name = w.info->dds_name + options.topic_suffix;
   w.profile = options.qos_profile.empty() ? w.info->qos_profile : options.qos_profile;
@@ -431,18 +454,32 @@ WriterCore::~WriterCore() {
 
 bool WriterCore::write(const void* sample) {
   Impl& w = *impl_;
-  frtps::rtps::WriteParams params;
-  frtps::rtps::Time_t::now(params.source_timestamp());  // the DDS clock, as for samples of other processes
+  frtps::rtps::Time_t stamp;
+  frtps::rtps::Time_t::now(stamp);  // the DDS clock, as for samples of other processes
+  ThreadDelivery& td = t_delivery;
+  // Queued before the local delivery, so that the deferred writes go out in publish order.
+  if (td.depth > 0) td.deferred.push_back({&w, w.type->copy_sample(sample), stamp});
   if (w.route) {
-    const std::uint64_t t = to_ns(params.source_timestamp());
+    const std::uint64_t t = to_ns(stamp);
     const auto members = w.route->snapshot();
+    struct Depth {
+      int& d;
+      explicit Depth(int& x) : d(++x) {}
+      ~Depth() { --d; }
+    } depth(td.depth);
     for (const auto& sink : members->sinks) {
       std::lock_guard<std::mutex> lock(sink->mutex);
       if (sink->alive) sink->deliver(sample, SampleInfo{t, t});
     }
   }
-  const bool ok = w.writer->write(const_cast<void*>(sample), params);
-  if (ok) ++w.state.samples;
+  if (td.depth > 0) return true;
+  const bool ok = w.dds_write(sample, stamp);
+  std::vector<DeferredWrite> deferred;
+  deferred.swap(td.deferred);  // a DDS listener called by these writes may publish and flush its own
+  for (DeferredWrite& d : deferred) {
+    d.writer->dds_write(d.sample, d.source_timestamp);
+    d.writer->type->destroy_sample(d.sample);
+  }
   return ok;
 }
 int WriterCore::matched() const { return impl_->state.get(); }

@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <mutex>
+#include <optional>
 #include <vector>
 
 #include "estimation_conversions.hpp"
@@ -31,24 +32,19 @@ class EstimationNode : public runtime::Component {
           std::lock_guard<std::mutex> lock(mutex_);
           if (held_poses_.size() == kMaxHeldPoses) held_poses_.erase(held_poses_.begin());
           held_poses_.push_back(to_core(p));
+          fuse_held_poses();
         }),
         imu_reader_(ctx.participant, "imu", [this](const msg::ImuSample& imu, const dds::SampleInfo&) {
+          const ImuInput input = to_core(imu);
           msg::VehicleState out;
           {
             std::lock_guard<std::mutex> lock(mutex_);
-            // A pose stamped t goes to the filter just before the first IMU sample after t, whether it
-            // arrived before or after the IMU sample of its own stamp (the plant sends both at once): the
-            // states, and with them a lockstep flight, do not depend on which of the two topics DDS
-            // delivered first. The filter fuses it at its stamp either way (Sec. II-A, delayed update).
-            const ImuInput input = to_core(imu);
-            std::size_t used = 0;
-            for (; used < held_poses_.size() && held_poses_[used].stamp_ns < input.stamp_ns; ++used) {
-              core_.add_pose(held_poses_[used]);
-            }
-            held_poses_.erase(held_poses_.begin(), held_poses_.begin() + static_cast<long>(used));
             out = to_msg(core_.add_imu(input), imu.header());
           }
           state_writer_.publish(out);
+          std::lock_guard<std::mutex> lock(mutex_);
+          published_imu_stamp_ns_ = input.stamp_ns;
+          fuse_held_poses();
         }) {}
 
   runtime::ComponentHealth health() const override {
@@ -70,10 +66,26 @@ class EstimationNode : public runtime::Component {
 
  private:
   std::string name_;
+  // A pose stamped t goes to the filter once the state of the IMU sample stamped t (or the first after t) has
+  // been published, whether the pose arrived before or after that sample (the plant sends both at once):
+  // the states, and with them a lockstep flight, do not depend on which of the two topics DDS delivered
+  // first. The filter fuses it at its stamp (Sec. II-A, delayed update), so the next state carries it, as
+  // if it had been fused just before that state's IMU sample. Fusing between two states keeps the update
+  // out of the control chain: composed in one process, the pose arrives after the chain has answered.
+  void fuse_held_poses() {  // mutex_ held
+    std::size_t used = 0;
+    for (; published_imu_stamp_ns_ && used < held_poses_.size() && held_poses_[used].stamp_ns <= *published_imu_stamp_ns_;
+         ++used) {
+      core_.add_pose(held_poses_[used]);
+    }
+    held_poses_.erase(held_poses_.begin(), held_poses_.begin() + static_cast<long>(used));
+  }
+
   static constexpr std::size_t kMaxHeldPoses = 64;  // a few seconds of 20 Hz poses without IMU
   mutable std::mutex mutex_;  // guards core_ and held_poses_
   PoseImuEkf core_;
   std::vector<PoseInput> held_poses_;  // in arrival order (= stamp order from one source)
+  std::optional<std::uint64_t> published_imu_stamp_ns_;  // of the newest state published
   dds::Writer<msg::VehicleState> state_writer_;
   dds::Reader<msg::ResetRequest> reset_reader_;
   dds::Reader<msg::PoseMeasurement> pose_reader_;  // readers last: destroyed first

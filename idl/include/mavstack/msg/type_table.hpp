@@ -22,6 +22,7 @@ struct TypeEntry {
   StampHeader& (*mutable_header_of)(void* sample);
   void* (*create_sample)();              // a default-constructed sample; free it with destroy_sample
   void (*destroy_sample)(void* sample);
+  void* (*copy_sample)(const void* sample);  // a copy; free it with destroy_sample
 };
 
 /// All topic types, in IDL order.
