@@ -4,6 +4,9 @@ add_executable(dds_runtime_test dds/dds_runtime_test.cpp)
 target_link_libraries(dds_runtime_test PRIVATE mavstack::builtin mavstack::runtime mavstack::dds mavstack::config
                                                mavstack::common GTest::gtest_main)
 gtest_discover_tests(dds_runtime_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
+add_executable(latency_histogram_test dds/latency_histogram_test.cpp)
+target_link_libraries(latency_histogram_test PRIVATE mavstack::common GTest::gtest_main)
+gtest_discover_tests(latency_histogram_test)
 
 # Config errors: `mav` names file, line, column, key path and reason, exits 2, starts nothing.
 set(bad ${CMAKE_CURRENT_SOURCE_DIR}/config/bad)

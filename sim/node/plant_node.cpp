@@ -3,6 +3,7 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <cstdio>
 #include <filesystem>
 #include <mutex>
 #include <optional>
@@ -10,6 +11,7 @@
 
 #include "mavstack/allocation/geometry_registry.hpp"
 #include "mavstack/common/clock.hpp"
+#include "mavstack/common/latency_stats.hpp"
 #include "mavstack/common/log.hpp"
 #include "mavstack/config/config_node.hpp"
 #include "mavstack/dds/endpoint.hpp"
@@ -72,7 +74,7 @@ class PlantNode : public runtime::Component {
         speeds_writer_(ctx.participant, "rotor_speeds"),
         truth_writer_(ctx.participant, "ground_truth"),
         command_reader_(ctx.participant, "rotor_command",
-                        [this](const msg::RotorCommand& c, const dds::SampleInfo&) { on_command(c); }) {
+                        [this](const msg::RotorCommand& c, const dds::SampleInfo& i) { on_command(c, i); }) {
     command_.armed = false;
     command_.speed_rad_s = RotorVector::Zero(plant_.rotor_count());
   }
@@ -97,6 +99,13 @@ class PlantNode : public runtime::Component {
                   {"max_stall_us", max_stall_ns_.load() / 1000},
                   {"bad_commands", bad_commands_.load()},
                   {"faults", faults_.load()}};
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      h.counters.push_back({"loop_latency_count", loop_latency_.count()});
+      h.counters.push_back({"loop_latency_p50_ns", loop_latency_.percentile_ns(0.50)});
+      h.counters.push_back({"loop_latency_p99_ns", loop_latency_.percentile_ns(0.99)});
+      h.counters.push_back({"loop_latency_max_ns", loop_latency_.max_ns()});
+    }
     if (timeouts_.load() > 0) {
       h.level = 1;
       h.message = std::to_string(timeouts_.load()) + " lockstep timeouts";
@@ -106,7 +115,7 @@ class PlantNode : public runtime::Component {
   }
 
  private:
-  void on_command(const msg::RotorCommand& m) {
+  void on_command(const msg::RotorCommand& m, const dds::SampleInfo& info) {
     const auto c = to_core(m, plant_.rotor_count());
     if (!c) {
       ++bad_commands_;
@@ -114,6 +123,12 @@ class PlantNode : public runtime::Component {
     }
     {
       std::lock_guard<std::mutex> lock(mutex_);
+      // The closed loop's latency: the IMU sample leaving the plant to the command computed from it
+      // arriving here, both on the DDS clock (the command's reception time; its publish time in-process).
+      if (m.header().sample_stamp_ns() == imu_sent_stamp_ns_ && !imu_answered_) {
+        imu_answered_ = true;
+        if (info.reception_timestamp_ns >= imu_sent_ns_) loop_latency_.add(info.reception_timestamp_ns - imu_sent_ns_);
+      }
       command_ = *c;
       command_stamp_ns_ = m.header().stamp_ns();
       have_command_ = true;
@@ -124,6 +139,12 @@ class PlantNode : public runtime::Component {
   void publish(const StepOutputs& out) {
     for (const ImuSample& s : out.imu) {
       last_imu_ = to_msg(s);
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        imu_sent_stamp_ns_ = last_imu_.header().stamp_ns();
+        imu_sent_ns_ = dds::dds_clock_now_ns();
+        imu_answered_ = false;
+      }
       imu_writer_.publish(last_imu_);
     }
     for (const PoseMeasurement& s : out.pose) {
@@ -221,6 +242,18 @@ class PlantNode : public runtime::Component {
     log::info(name_, "stopped at t = " + std::to_string(static_cast<double>(plant_.time_ns()) * 1e-9) + " s after " +
                          std::to_string(wall_s) + " s wall, " + std::to_string(timeouts_.load()) + " lockstep timeouts, " +
                          std::to_string(overruns_.load()) + " overruns");
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (loop_latency_.count() > 0) {
+      const auto us = [](std::uint64_t ns) {
+        char text[32];
+        std::snprintf(text, sizeof text, "%.1f", static_cast<double>(ns) * 1e-3);
+        return std::string(text);
+      };
+      log::info(name_, "loop latency imu -> rotor_command back in the plant over " +
+                           std::to_string(loop_latency_.count()) + " samples: p50 " + us(loop_latency_.percentile_ns(0.5)) +
+                           " us, p99 " + us(loop_latency_.percentile_ns(0.99)) + " us, max " + us(loop_latency_.max_ns()) +
+                           " us");
+    }
   }
 
   std::string name_;
@@ -228,11 +261,14 @@ class PlantNode : public runtime::Component {
   Plant plant_;  // run() thread only
   std::uint64_t step_ns_;
   msg::ImuSample last_imu_;  // run() thread only
-  std::mutex mutex_;
+  mutable std::mutex mutex_;
   std::condition_variable cv_;
   RotorCommand command_;               // guarded by mutex_
   std::uint64_t command_stamp_ns_{0};  // guarded by mutex_
   bool have_command_{false};           // guarded by mutex_
+  std::uint64_t imu_sent_stamp_ns_{UINT64_MAX}, imu_sent_ns_{0};  // guarded by mutex_: the newest IMU sample
+  bool imu_answered_{false};                                      // guarded by mutex_
+  LatencyHistogram loop_latency_;                                 // guarded by mutex_
   std::atomic<bool> running_{true}, finished_{false};
   std::atomic<std::uint64_t> steps_{0}, sim_time_ns_{0}, timeouts_{0}, resends_{0}, overruns_{0}, max_stall_ns_{0},
       bad_commands_{0}, faults_{0};

@@ -38,6 +38,10 @@ std::string components_of(const runtime::ProcessSpec& spec) {
 
 pid_t spawn_process(const runtime::DeployedProcess& p, int domain) {
   std::vector<std::string> argv{"mav", "run", p.file, "--domain", std::to_string(domain)};
+  if (p.realtime_priority_set) {
+    argv.push_back("--realtime-priority");
+    argv.push_back(std::to_string(p.spec.realtime_priority));
+  }
   for (const auto& c : p.spec.components) {
     for (const auto& o : c.overrides) {  // each process gets the overrides of its own components
       argv.push_back("--set");

@@ -50,7 +50,8 @@ int usage(std::FILE* out, int code) {
                "  topics [--json]                   every topic: DDS name, type, QoS, nominal rate\n"
                "  fly SCENARIO.yaml [--deploy D.yaml] [--domain N] [--record F.mcap] [--json]  fly a scenario, print tracking errors\n"
                "  launch DEPLOY.yaml [--host H] [--domain N] [--set C.KEY=V ...]  start a deployment's processes\n"
-               "  run PROCESS.yaml [--domain N] [--profile P] [--set C.KEY=V ...]  host the components of a process file\n"
+               "  run PROCESS.yaml [--domain N] [--profile P] [--realtime-priority 0..99] [--set C.KEY=V ...]\n"
+               "      host the components of a process file (--realtime-priority: SCHED_FIFO, 0: normal scheduling)\n"
                "      --set COMPONENT.KEY.PATH=VALUE: YAML value laid over that component's config (* = every component\n"
                "      whose config has KEY), e.g. --set plant.sim.seed=3 --set \"*.vehicle=$PWD/deploy/vehicles/quad_x.yaml\"\n"
                "      (relative paths in VALUE resolve against the overridden config file: give absolute ones)\n"
@@ -124,6 +125,17 @@ int cmd_run(std::vector<std::string> args) {
   take_domain(&args, &domain);
   std::string profile;
   take_option(&args, "--profile", &profile);
+  std::string priority_text;
+  int priority = -1;
+  if (take_option(&args, "--realtime-priority", &priority_text)) {
+    char* end = nullptr;
+    const long p = std::strtol(priority_text.c_str(), &end, 10);
+    if (priority_text.empty() || *end != '\0' || p < 0 || p > 99) {
+      std::fprintf(stderr, "mav run: --realtime-priority: expected 0..99, got '%s'\n", priority_text.c_str());
+      return kExitConfig;
+    }
+    priority = static_cast<int>(p);
+  }
   std::vector<mavstack::runtime::ConfigOverride> overrides;
   for (std::string text; take_option(&args, "--set", &text);) {
     try {
@@ -147,6 +159,7 @@ int cmd_run(std::vector<std::string> args) {
   }
   if (domain >= 0) spec.domain_id = domain;
   if (!profile.empty()) spec.participant_profile = profile;
+  if (priority >= 0) spec.realtime_priority = priority;
   install_signal_handlers();
   try {
     const auto result = mavstack::runtime::run_process(spec, g_stop);

@@ -94,6 +94,12 @@ std::uint64_t to_ns(const frtps::rtps::Time_t& t) { return static_cast<std::uint
 bool file_exists(const std::string& path) { return std::ifstream(path).good(); }
 }  // namespace
 
+std::uint64_t dds_clock_now_ns() {
+  frtps::rtps::Time_t t;
+  frtps::rtps::Time_t::now(t);
+  return to_ns(t);
+}
+
 std::string default_qos_file() {
   if (const char* env = std::getenv("MAVSTACK_QOS_FILE"); env != nullptr && *env != '\0') return env;
   if (file_exists(MAVSTACK_SOURCE_QOS_FILE)) return MAVSTACK_SOURCE_QOS_FILE;

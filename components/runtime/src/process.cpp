@@ -1,9 +1,13 @@
 #include "mavstack/runtime/process.hpp"
 
+#include <sched.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <set>
 #include <stdexcept>
@@ -113,7 +117,8 @@ ProcessSpec load_process_spec(const config::ConfigNode& root, const ComponentReg
   spec.file = root.file();
   root.reject_unknown_keys({"process", "components"});
   const config::ConfigNode proc = root.child("process");
-  proc.reject_unknown_keys({"name", "domain_id", "participant_profile", "qos_file", "duration_s", "status_period_s"});
+  proc.reject_unknown_keys(
+      {"name", "domain_id", "participant_profile", "qos_file", "duration_s", "status_period_s", "realtime_priority"});
   spec.name = proc.read_required<std::string>("name");
   proc.check(is_identifier(spec.name), "name", "expected letters, digits, '_' or '-'");
   proc.read_optional("domain_id", &spec.domain_id);
@@ -124,6 +129,9 @@ ProcessSpec load_process_spec(const config::ConfigNode& root, const ComponentReg
   proc.check(spec.duration_s >= 0.0, "duration_s", "must be >= 0 (0: run until stopped)");
   proc.read_optional("status_period_s", &spec.status_period_s);
   proc.check(spec.status_period_s > 0.0, "status_period_s", "must be > 0");
+  proc.read_optional("realtime_priority", &spec.realtime_priority);
+  proc.check(spec.realtime_priority >= 0 && spec.realtime_priority <= 99, "realtime_priority",
+             "must be in 0..99 (0: normal scheduling, 1..99: SCHED_FIFO priority)");
 
   const config::ConfigNode list = root.child("components");
   if (!list.is_sequence() || list.size() == 0) list.fail("expected a non-empty list of components");
@@ -179,6 +187,19 @@ void publish_status(dds::Writer<msg::ComponentStatus>& writer, const ProcessSpec
 }  // namespace
 
 ProcessResult run_process(const ProcessSpec& spec, const std::atomic<bool>& stop) {
+  if (spec.realtime_priority > 0) {
+    // Before the participant: threads inherit the policy, so DDS's receive threads run at it too. A
+    // process at SCHED_FIFO is not preempted by normal ones (recorder, ground station, builds); the
+    // kernel's RT throttling (sched_rt_runtime_us) still leaves them 5 % of each second.
+    sched_param param{};
+    param.sched_priority = spec.realtime_priority;
+    if (sched_setscheduler(0, SCHED_FIFO, &param) != 0) {
+      log::warn(spec.name, "cannot run at SCHED_FIFO priority " + std::to_string(spec.realtime_priority) + ": " +
+                               std::strerror(errno) + "; running with normal scheduling");
+    } else {
+      log::info(spec.name, "SCHED_FIFO priority " + std::to_string(spec.realtime_priority));
+    }
+  }
   dds::ParticipantOptions popts;
   popts.domain_id = spec.domain_id;
   popts.name = spec.name;

@@ -25,4 +25,16 @@ LatencySummary LatencyStats::summary() const {
   s.max = sorted.back();
   return s;
 }
+
+std::uint64_t LatencyHistogram::percentile_ns(double q) const {
+  if (count_ == 0) return 0;
+  const auto rank = static_cast<std::uint64_t>(std::ceil(q * static_cast<double>(count_)));
+  std::uint64_t seen = 0;
+  for (std::size_t i = 0; i < bins_.size(); ++i) {
+    seen += bins_[i];
+    if (seen < std::max<std::uint64_t>(rank, 1)) continue;
+    return i + 1 == bins_.size() ? max_ns_ : std::min<std::uint64_t>((i + 1) * 1000, max_ns_);
+  }
+  return max_ns_;
+}
 }  // namespace mavstack

@@ -21,6 +21,9 @@ struct SampleInfo {
   std::uint64_t reception_timestamp_ns{0};  // DDS reception time
 };
 
+/// Now on the clock of SampleInfo's timestamps (the DDS implementation's, the host's realtime clock).
+std::uint64_t dds_clock_now_ns();
+
 struct EndpointCounters {
   std::uint64_t samples{0};          // written or received
   std::uint64_t deadline_misses{0};  // offered / requested deadline missed

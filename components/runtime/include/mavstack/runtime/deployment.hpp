@@ -19,7 +19,8 @@ struct DeployedProcess {
   RestartPolicy restart{RestartPolicy::kNever};
   int max_restarts{3};         // on-failure: give up (and stop everything) after this many restarts
   StartOrder start{StartOrder::kImmediately};
-  ProcessSpec spec;            // the loaded process file
+  bool realtime_priority_set{false};  // the deployment overrides the process file's realtime_priority
+  ProcessSpec spec;            // the loaded process file (realtime_priority as the deployment says)
 };
 
 struct Deployment {

@@ -41,6 +41,7 @@ struct ProcessSpec {
   std::string qos_file;        // empty: default
   double duration_s{0.0};      // 0: until a signal, or until every component has finished
   double status_period_s{0.5}; // ComponentStatus heartbeat period
+  int realtime_priority{0};    // SCHED_FIFO priority 1..99 of every thread (DDS's too); 0: normal scheduling
   std::vector<ComponentSpec> components;
 };
 
