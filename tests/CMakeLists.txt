@@ -18,7 +18,9 @@ endfunction()
 config_error_test(unknown_component_type run unknown_component_type.yaml
   "5:11: components[0].type: unknown component type 'demo_sourse' (known: demo_source, latency_monitor, ...")
 config_error_test(unknown_key run unknown_key.yaml
-  "3:3: process: unknown key 'duraton_s' (known: name, domain_id, participant_profile, qos_file, duration_s, status_period_s)")
+  "3:3: process: unknown key 'duraton_s' (known: name, domain_id, participant_profile, qos_file, duration_s, status_period_s, realtime_priority)")
+config_error_test(realtime_priority run realtime_priority.yaml
+  "3:22: process.realtime_priority: must be in 0..99 (0: normal scheduling, 1..99: SCHED_FIFO priority)")
 config_error_test(nan run nan_rate.yaml "7:16: components[0].config.rate_hz: expected a finite number, got .nan")
 config_error_test(wrong_type run wrong_type.yaml "3:14: process.domain_id: expected an integer, got 'seven'")
 config_error_test(missing_key run missing_name.yaml "2:3: process: missing required key 'name'")
@@ -92,7 +94,7 @@ gtest_discover_tests(trajectory_service_test DISCOVERY_TIMEOUT 30 PROPERTIES TIM
 # The plant node: lockstep over DDS equals the core bit for bit; timeouts re-requested and counted.
 add_executable(plant_node_test sim/plant_node_test.cpp)
 target_link_libraries(plant_node_test PRIVATE mavstack::builtin mavstack::runtime mavstack::dds mavstack::config
-  mavstack::sim mavstack_sim_conversions mavstack::allocation GTest::gtest_main)
+  mavstack::sim mavstack_sim_conversions mavstack::allocation mavstack::common GTest::gtest_main)
 target_compile_definitions(plant_node_test PRIVATE MAVSTACK_SOURCE_DIR="${MAVSTACK_SOURCE_DIR}")
 gtest_discover_tests(plant_node_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
 
@@ -170,6 +172,11 @@ add_test(NAME fly_realtime_composed
           ${MAVSTACK_SOURCE_DIR}/deploy/scenarios/realtime_hover.yaml 100
           takeoff=0.1:0.3 hover=0.1:0.3 diagonal=0.15:0.4 land=0.15:0.4)
 set_tests_properties(fly_realtime_composed PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+# The same, one process per component at SCHED_FIFO (or normal scheduling where that is not permitted).
+add_test(NAME fly_realtime_multi_process_fifo
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/flight/check_fly.py ${mav}
+          ${CMAKE_CURRENT_SOURCE_DIR}/flight/realtime_fifo_hover.yaml 108 takeoff=0.1:0.3 hover=0.1:0.3)
+set_tests_properties(fly_realtime_multi_process_fifo PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
 add_subdirectory(recorder)
 
 # Parameter identification from a recording (MCAP of the simulated excitation) equals the in-process run.

@@ -6,9 +6,9 @@
 deployment:
   name: sim_multi_process_rt
 processes:
-  - {file: ../processes/stack/estimator.yaml, realtime_priority: 40}
-  - {file: ../processes/stack/position_controller.yaml, realtime_priority: 38}
-  - {file: ../processes/stack/rate_controller.yaml, realtime_priority: 36}
-  - {file: ../processes/stack/allocator.yaml, realtime_priority: 34}
+  - {file: ../processes/stack/estimator.yaml, realtime_priority: 30}
+  - {file: ../processes/stack/position_controller.yaml, realtime_priority: 30}
+  - {file: ../processes/stack/rate_controller.yaml, realtime_priority: 30}
+  - {file: ../processes/stack/allocator.yaml, realtime_priority: 30}
   - {file: ../processes/stack/trajectory_service.yaml}
-  - {file: ../processes/stack/plant_with_estimator.yaml, start: after_discovery, realtime_priority: 32}
+  - {file: ../processes/stack/plant_with_estimator.yaml, start: after_discovery, realtime_priority: 30}

@@ -10,6 +10,7 @@
 
 #include "mavstack/allocation/allocation_setup.hpp"
 #include "mavstack/allocation/geometry_registry.hpp"
+#include "mavstack/common/latency_stats.hpp"
 #include "mavstack/config/config_node.hpp"
 #include "mavstack/dds/endpoint.hpp"
 #include "mavstack/msg/control.h"
@@ -59,13 +60,16 @@ TEST(PlantNode, LockstepMatchesTheCoreBitForBit) {
     std::lock_guard<std::mutex> lock(m);
     last_truth = g;
   });
-  dds::Reader<msg::ImuSample> imu(p, "imu", [&](const msg::ImuSample& s, const dds::SampleInfo&) {
+  LatencyHistogram forward;  // IMU publish -> reception here, on the DDS clock: the first half of the loop
+  dds::Reader<msg::ImuSample> imu(p, "imu", [&](const msg::ImuSample& s, const dds::SampleInfo& info) {
     {
       std::lock_guard<std::mutex> lock(m);
       imu_stamps.push_back(s.header().stamp_ns());
+      forward.add(info.reception_timestamp_ns - info.source_timestamp_ns);
     }
     msg::RotorCommand c;
     c.header().stamp_ns(s.header().stamp_ns());
+    c.header().sample_stamp_ns(s.header().stamp_ns());
     c.rotor_count(6);
     for (int i = 0; i < 6; ++i) c.speed_rad_s()[static_cast<std::size_t>(i)] = n_hover;
     commands.publish(c);
@@ -78,6 +82,17 @@ TEST(PlantNode, LockstepMatchesTheCoreBitForBit) {
   host.join();
   EXPECT_EQ(counter(result, "steps"), static_cast<std::uint64_t>(kSteps));
   EXPECT_EQ(counter(result, "lockstep_timeouts"), 0u);
+  // Every step's IMU sample answered once (the last one maybe after the plant stopped); the loop takes
+  // the hop here, the answer and the hop back: longer than the hop here alone, shorter than a timeout.
+  EXPECT_GE(counter(result, "loop_latency_count"), static_cast<std::uint64_t>(kSteps));
+  EXPECT_LE(counter(result, "loop_latency_count"), static_cast<std::uint64_t>(kSteps + 1));
+  {
+    std::lock_guard<std::mutex> lock(m);
+    EXPECT_GT(counter(result, "loop_latency_p50_ns"), forward.percentile_ns(0.5));
+  }
+  EXPECT_LE(counter(result, "loop_latency_p50_ns"), counter(result, "loop_latency_p99_ns"));
+  EXPECT_LE(counter(result, "loop_latency_p99_ns"), counter(result, "loop_latency_max_ns"));
+  EXPECT_LT(counter(result, "loop_latency_max_ns"), 1'000'000'000u);
 
   // The same run on the core: sample_initial, then kSteps steps of 1 ms with the hover command.
   sim::Plant plant(sim::make_plant_model(setup.vehicle, sim::rotors_from_geometry(*setup.geometry, setup.vehicle)),

@@ -1,0 +1,11 @@
+# A short real-time flight of the one-process-per-component stack at SCHED_FIFO (sim_multi_process_rt):
+# take off and hover with the plant on the wall clock. Without the privilege each process warns and runs
+# with normal scheduling; the flight must hold either way.
+scenario:
+  name: realtime_fifo_hover
+  deployment: ../../deploy/deployments/sim_multi_process_rt.yaml
+  mode: realtime
+  timeout_s: 120
+phases:
+  - {name: takeoff, trajectory: ../../deploy/trajectories/takeoff.yaml, settle_s: 1.0}
+  - {name: hover, hover_s: 5.0}
