@@ -42,6 +42,12 @@ pid_t spawn_process(const runtime::DeployedProcess& p, int domain) {
     argv.push_back("--realtime-priority");
     argv.push_back(std::to_string(p.spec.realtime_priority));
   }
+  if (p.cpus_set) {
+    std::string list;
+    for (int c : p.spec.cpus) list += (list.empty() ? "" : ",") + std::to_string(c);
+    argv.push_back("--cpus");
+    argv.push_back(list);
+  }
   for (const auto& c : p.spec.components) {
     for (const auto& o : c.overrides) {  // each process gets the overrides of its own components
       argv.push_back("--set");

@@ -1,4 +1,5 @@
 // mav: the mavstack command line.
+#include <sched.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -50,8 +51,9 @@ int usage(std::FILE* out, int code) {
                "  topics [--json]                   every topic: DDS name, type, QoS, nominal rate\n"
                "  fly SCENARIO.yaml [--deploy D.yaml] [--domain N] [--record F.mcap] [--json]  fly a scenario, print tracking errors\n"
                "  launch DEPLOY.yaml [--host H] [--domain N] [--set C.KEY=V ...]  start a deployment's processes\n"
-               "  run PROCESS.yaml [--domain N] [--profile P] [--realtime-priority 0..99] [--set C.KEY=V ...]\n"
-               "      host the components of a process file (--realtime-priority: SCHED_FIFO, 0: normal scheduling)\n"
+               "  run PROCESS.yaml [--domain N] [--profile P] [--realtime-priority 0..99] [--cpus 0,1] [--set C.KEY=V ...]\n"
+               "      host the components of a process file (--realtime-priority: SCHED_FIFO, 0: normal scheduling;\n"
+               "      --cpus: the CPUs its threads may run on)\n"
                "      --set COMPONENT.KEY.PATH=VALUE: YAML value laid over that component's config (* = every component\n"
                "      whose config has KEY), e.g. --set plant.sim.seed=3 --set \"*.vehicle=$PWD/deploy/vehicles/quad_x.yaml\"\n"
                "      (relative paths in VALUE resolve against the overridden config file: give absolute ones)\n"
@@ -136,6 +138,22 @@ int cmd_run(std::vector<std::string> args) {
     }
     priority = static_cast<int>(p);
   }
+  std::string cpus_text;
+  std::vector<int> cpus;
+  if (take_option(&args, "--cpus", &cpus_text)) {
+    for (std::size_t start = 0; start <= cpus_text.size();) {
+      const std::size_t comma = std::min(cpus_text.find(',', start), cpus_text.size());
+      const std::string item = cpus_text.substr(start, comma - start);
+      char* end = nullptr;
+      const long c = std::strtol(item.c_str(), &end, 10);
+      if (item.empty() || *end != '\0' || c < 0 || c >= CPU_SETSIZE) {
+        std::fprintf(stderr, "mav run: --cpus: expected CPU numbers like 0,1, got '%s'\n", cpus_text.c_str());
+        return kExitConfig;
+      }
+      cpus.push_back(static_cast<int>(c));
+      start = comma + 1;
+    }
+  }
   std::vector<mavstack::runtime::ConfigOverride> overrides;
   for (std::string text; take_option(&args, "--set", &text);) {
     try {
@@ -160,6 +178,7 @@ int cmd_run(std::vector<std::string> args) {
   if (domain >= 0) spec.domain_id = domain;
   if (!profile.empty()) spec.participant_profile = profile;
   if (priority >= 0) spec.realtime_priority = priority;
+  if (!cpus.empty()) spec.cpus = cpus;
   install_signal_handlers();
   try {
     const auto result = mavstack::runtime::run_process(spec, g_stop);

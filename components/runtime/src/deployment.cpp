@@ -23,7 +23,7 @@ Deployment load_deployment(const config::ConfigNode& root, const ComponentRegist
   std::set<std::string> names;
   for (std::size_t i = 0; i < list.size(); ++i) {
     const config::ConfigNode p = list.at(i);
-    p.reject_unknown_keys({"file", "host", "restart", "max_restarts", "start", "realtime_priority"});
+    p.reject_unknown_keys({"file", "host", "restart", "max_restarts", "start", "realtime_priority", "cpus"});
     DeployedProcess dp;
     dp.file = p.read_required<std::string>("file");
     dp.file = root.resolve_path(dp.file);
@@ -45,6 +45,7 @@ Deployment load_deployment(const config::ConfigNode& root, const ComponentRegist
               "must be in 0..99 (0: normal scheduling, 1..99: SCHED_FIFO priority)");
       dp.realtime_priority_set = true;
     }
+    dp.cpus_set = read_cpus(p, &dp.spec.cpus);
     p.check(names.insert(dp.spec.name).second, "file", "process name '" + dp.spec.name + "' is used twice");
     d.processes.push_back(std::move(dp));
   }

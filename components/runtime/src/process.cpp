@@ -111,6 +111,13 @@ void check_overrides_applied(const std::vector<ConfigOverride>& overrides, const
   }
 }
 
+bool read_cpus(const config::ConfigNode& node, std::vector<int>* cpus) {
+  if (!node.read_optional("cpus", cpus)) return false;
+  node.check(!cpus->empty(), "cpus", "expected a non-empty list of CPU numbers (leave the key out for any CPU)");
+  for (int c : *cpus) node.check(c >= 0 && c < CPU_SETSIZE, "cpus", "CPU " + std::to_string(c) + " is not a CPU number");
+  return true;
+}
+
 ProcessSpec load_process_spec(const config::ConfigNode& root, const ComponentRegistry& registry,
                               const std::vector<ConfigOverride>& overrides) {
   ProcessSpec spec;
@@ -118,7 +125,8 @@ ProcessSpec load_process_spec(const config::ConfigNode& root, const ComponentReg
   root.reject_unknown_keys({"process", "components"});
   const config::ConfigNode proc = root.child("process");
   proc.reject_unknown_keys(
-      {"name", "domain_id", "participant_profile", "qos_file", "duration_s", "status_period_s", "realtime_priority"});
+      {"name", "domain_id", "participant_profile", "qos_file", "duration_s", "status_period_s", "realtime_priority",
+       "cpus"});
   spec.name = proc.read_required<std::string>("name");
   proc.check(is_identifier(spec.name), "name", "expected letters, digits, '_' or '-'");
   proc.read_optional("domain_id", &spec.domain_id);
@@ -130,6 +138,7 @@ ProcessSpec load_process_spec(const config::ConfigNode& root, const ComponentReg
   proc.read_optional("status_period_s", &spec.status_period_s);
   proc.check(spec.status_period_s > 0.0, "status_period_s", "must be > 0");
   proc.read_optional("realtime_priority", &spec.realtime_priority);
+  read_cpus(proc, &spec.cpus);
   proc.check(spec.realtime_priority >= 0 && spec.realtime_priority <= 99, "realtime_priority",
              "must be in 0..99 (0: normal scheduling, 1..99: SCHED_FIFO priority)");
 
@@ -186,10 +195,24 @@ void publish_status(dds::Writer<msg::ComponentStatus>& writer, const ProcessSpec
 }
 }  // namespace
 
-ProcessResult run_process(const ProcessSpec& spec, const std::atomic<bool>& stop) {
+static void apply_scheduling(const ProcessSpec& spec) {
+  // Before the participant: threads inherit policy and affinity, so DDS's receive threads get them too.
+  if (!spec.cpus.empty()) {
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    std::string list;
+    for (int c : spec.cpus) {
+      CPU_SET(c, &set);
+      list += (list.empty() ? "" : ",") + std::to_string(c);
+    }
+    if (sched_setaffinity(0, sizeof set, &set) != 0) {
+      log::warn(spec.name, "cannot run on CPUs " + list + ": " + std::strerror(errno) + "; running on any CPU");
+    } else {
+      log::info(spec.name, "on CPUs " + list);
+    }
+  }
   if (spec.realtime_priority > 0) {
-    // Before the participant: threads inherit the policy, so DDS's receive threads run at it too. A
-    // process at SCHED_FIFO is not preempted by normal ones (recorder, ground station, builds); the
+    // A process at SCHED_FIFO is not preempted by normal ones (recorder, ground station, builds); the
     // kernel's RT throttling (sched_rt_runtime_us) still leaves them 5 % of each second.
     sched_param param{};
     param.sched_priority = spec.realtime_priority;
@@ -200,6 +223,10 @@ ProcessResult run_process(const ProcessSpec& spec, const std::atomic<bool>& stop
       log::info(spec.name, "SCHED_FIFO priority " + std::to_string(spec.realtime_priority));
     }
   }
+}
+
+ProcessResult run_process(const ProcessSpec& spec, const std::atomic<bool>& stop) {
+  apply_scheduling(spec);
   dds::ParticipantOptions popts;
   popts.domain_id = spec.domain_id;
   popts.name = spec.name;

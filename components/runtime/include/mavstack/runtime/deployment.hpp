@@ -20,7 +20,8 @@ struct DeployedProcess {
   int max_restarts{3};         // on-failure: give up (and stop everything) after this many restarts
   StartOrder start{StartOrder::kImmediately};
   bool realtime_priority_set{false};  // the deployment overrides the process file's realtime_priority
-  ProcessSpec spec;            // the loaded process file (realtime_priority as the deployment says)
+  bool cpus_set{false};               // ... and its cpus
+  ProcessSpec spec;            // the loaded process file (realtime_priority, cpus as the deployment says)
 };
 
 struct Deployment {

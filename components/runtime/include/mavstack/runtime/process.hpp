@@ -42,6 +42,7 @@ struct ProcessSpec {
   double duration_s{0.0};      // 0: until a signal, or until every component has finished
   double status_period_s{0.5}; // ComponentStatus heartbeat period
   int realtime_priority{0};    // SCHED_FIFO priority 1..99 of every thread (DDS's too); 0: normal scheduling
+  std::vector<int> cpus;       // CPUs every thread may run on; empty: any
   std::vector<ComponentSpec> components;
 };
 
@@ -63,6 +64,9 @@ struct ProcessResult {
   int exit_code{0};
   std::vector<ComponentReport> components;
 };
+
+/// Reads an optional `cpus:` list (CPU numbers) of `node`; true if present. @throws config::ConfigError.
+bool read_cpus(const config::ConfigNode& node, std::vector<int>* cpus);
 
 /// Runs the process until `stop` becomes true, the duration passes, or all components finished.
 /// Creates exactly one participant. @throws std::runtime_error if DDS entities cannot be created.

@@ -1,0 +1,106 @@
+#!/usr/bin/env python3
+"""The closed loop's latency per hop and end to end against bare Fast DDS hops, measured in one run.
+
+latency_chain_bench.py [--bin DIR] [--scenario FILE] [--out DIR]
+
+In this order, on this machine: a bare Fast DDS hop (hop_latency_bench), then the serial-chain scenario
+(deploy/scenarios/latency_serial.yaml: plant IMU -> estimator -> controller -> rate loop -> allocator
+-> plant at 1 kHz on the wall clock) in each deployment, recorded, then each once more without the
+recorder (an observer that costs the chain a UDP send per sample); then the bare hop again. Per hop and
+end to end (p50/p99/max) from `mav report --json`, the loop back into the plant from the plant's own
+measurement (its log line), and the stack's CPU per simulated second from `mav fly`. Prints a Markdown
+report for docs/BENCHMARKS.md. Nothing here is asserted: it is a benchmark, run on an idle machine.
+"""
+import argparse
+import json
+import os
+import re
+import subprocess
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+DEPLOYMENTS = ["sim_multi_process", "sim_multi_process_rt", "sim_composed"]
+CHAIN_HOPS = 4  # imu -> vehicle_state -> rate_thrust_command -> angular_accel_thrust -> rotor_command
+
+
+def bare_hop(bench, domain_base):
+    out = subprocess.run([bench, "--rounds", "2", "--count", "3000", "--domain-base", str(domain_base)],
+                         capture_output=True, text=True, timeout=300, check=True).stdout
+    for line in out.splitlines():
+        cells = [c.strip() for c in line.strip("|").split("|")]
+        if len(cells) >= 8 and cells[0] == "bare" and cells[1] == "pooled":
+            return {"p50": float(cells[4]), "p99": float(cells[6]), "max": float(cells[7])}
+    raise RuntimeError("no pooled bare row in hop_latency_bench output:\n" + out)
+
+
+def fly(mav, scenario, deployment, domain, out_dir, record):
+    """One flight; with `record`, per hop from the recording, else only the plant's loop and the CPU."""
+    path = os.path.join(out_dir, deployment + ".mcap")
+    run = subprocess.run([mav, "fly", scenario, "--deploy", os.path.join(ROOT, "deploy/deployments", deployment + ".yaml"),
+                          "--domain", str(domain)] + (["--record", path] if record else []),
+                         capture_output=True, text=True, timeout=600)
+    if run.returncode != 0:
+        raise RuntimeError(f"mav fly ({deployment}) exited {run.returncode}:\n{run.stderr[-3000:]}")
+    loop = re.search(r"loop latency .* over (\d+) samples: p50 ([\d.]+) us, p99 ([\d.]+) us, max ([\d.]+) us", run.stderr)
+    cpu = re.search(r"stack CPU .*: ([\d.]+) ms per simulated second", run.stderr)
+    fifo = "] SCHED_FIFO priority" in run.stderr and "cannot run at SCHED_FIFO" not in run.stderr
+    hops = {}
+    if record:
+        report = subprocess.run([mav, "report", path, "--json"], capture_output=True, text=True, timeout=300, check=True)
+        hops = {h["hop"]: h for h in json.loads(report.stdout)["latency_us"]}
+    return {
+        "hops": hops,
+        "loop": {"count": int(loop.group(1)), "p50": float(loop.group(2)), "p99": float(loop.group(3)),
+                 "max": float(loop.group(4))} if loop else None,
+        "cpu_ms": float(cpu.group(1)) if cpu else float("nan"),
+        "fifo": fifo,
+    }
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--bin", default=os.path.join(ROOT, "build-rel/bin"), help="directory with mav and hop_latency_bench")
+    ap.add_argument("--scenario", default=os.path.join(ROOT, "deploy/scenarios/latency_serial.yaml"))
+    ap.add_argument("--out", default="/tmp/latency_chain_bench")
+    args = ap.parse_args()
+    os.makedirs(args.out, exist_ok=True)
+    mav, bench = os.path.join(args.bin, "mav"), os.path.join(args.bin, "hop_latency_bench")
+
+    before = bare_hop(bench, 210)
+    flights = {d: fly(mav, args.scenario, d, 200 + i, args.out, True) for i, d in enumerate(DEPLOYMENTS)}
+    unrecorded = {d: fly(mav, args.scenario, d, 200 + i, args.out, False) for i, d in enumerate(DEPLOYMENTS)}
+    after = bare_hop(bench, 214)
+    bare = {k: (before[k] + after[k]) / 2 for k in ("p50", "p99", "max")}
+
+    fmt = lambda h: f"{h['p50']:.1f} / {h['p99']:.1f} / {h['max']:.0f}"
+    names = list(flights)
+    print("| hop (p50 / p99 / max, us) | " + " | ".join(names) + " |")
+    print("|---|" + "---|" * len(names))
+    for hop in next(iter(flights.values()))["hops"]:
+        print(f"| {hop} | " + " | ".join(fmt(flights[d]["hops"][hop]) for d in names) + " |")
+    print("| loop imu -> plant (plant's measurement) | " +
+          " | ".join(fmt(flights[d]["loop"]) if flights[d]["loop"] else "-" for d in names) + " |")
+    print(f"| bare Fast DDS hop (before {before['p50']:.1f} / {before['p99']:.1f}, after {after['p50']:.1f} / "
+          f"{after['p99']:.1f}; mean) | {bare['p50']:.1f} / {bare['p99']:.1f} | |")
+    print("| end to end / (4 bare hops), p50 ; p99 | " + " | ".join(
+        f"{flights[d]['hops']['end_to_end']['p50'] / (CHAIN_HOPS * bare['p50']):.2f}x ; "
+        f"{flights[d]['hops']['end_to_end']['p99'] / (CHAIN_HOPS * bare['p99']):.2f}x" for d in names) + " |")
+    print("| loop / (5 bare hops), p50 ; p99 | " + " | ".join(
+        f"{flights[d]['loop']['p50'] / ((CHAIN_HOPS + 1) * bare['p50']):.2f}x ; "
+        f"{flights[d]['loop']['p99'] / ((CHAIN_HOPS + 1) * bare['p99']):.2f}x" if flights[d]["loop"] else "-"
+        for d in names) + " |")
+    print("| without the recorder: loop imu -> plant | " + " | ".join(
+        fmt(unrecorded[d]["loop"]) if unrecorded[d]["loop"] else "-" for d in names) + " |")
+    print("| without the recorder: loop / (5 bare hops), p50 ; p99 | " + " | ".join(
+        f"{unrecorded[d]['loop']['p50'] / ((CHAIN_HOPS + 1) * bare['p50']):.2f}x ; "
+        f"{unrecorded[d]['loop']['p99'] / ((CHAIN_HOPS + 1) * bare['p99']):.2f}x" if unrecorded[d]["loop"] else "-"
+        for d in names) + " |")
+    print("| without the recorder: stack CPU per simulated second (ms) | " + " | ".join(
+        f"{unrecorded[d]['cpu_ms']:.0f}" for d in names) + " |")
+    print("| stack CPU per simulated second (ms) | " + " | ".join(f"{flights[d]['cpu_ms']:.0f}" for d in names) + " |")
+    print("| SCHED_FIFO in effect | " + " | ".join("yes" if flights[d]["fifo"] else "no" for d in names) + " |")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
