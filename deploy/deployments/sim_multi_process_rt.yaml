@@ -4,6 +4,8 @@
 # wakes on a warm core. One priority for all: Fast DDS's shared-memory transport spins on inter-process
 # locks, which with different FIFO priorities costs CPU and latency (measured: docs/BENCHMARKS.md). Without
 # CAP_SYS_NICE (or root), or with fewer CPUs, each process warns and runs with normal scheduling / anywhere.
+# For real-time flights (scenario `mode: realtime`, e.g. deploy/scenarios/latency_serial.yaml): in lockstep
+# the chain runs flat out and, at SCHED_FIFO, leaves other processes only the kernel's 5 % of these CPUs.
 deployment:
   name: sim_multi_process_rt
 processes:
