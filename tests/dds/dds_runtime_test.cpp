@@ -254,7 +254,9 @@ TEST(Composition, LocalReadersAreCalledInTheWritersThreadOnce) {
     EXPECT_EQ(local[i].first, static_cast<std::uint64_t>(i + 1));
     EXPECT_EQ(far[i].first, local[i].first);
     EXPECT_EQ(far[i].second, local[i].second) << "sample " << i + 1;
-    if (i > 0) EXPECT_GT(local[i].second, local[i - 1].second);
+    if (i > 0) {
+      EXPECT_GT(local[i].second, local[i - 1].second);
+    }
   }
 }
 
