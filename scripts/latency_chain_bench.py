@@ -57,22 +57,30 @@ def fly(mav, scenario, deployment, domain, out_dir, record):
     }
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--bin", default=os.path.join(ROOT, "build-rel/bin"), help="directory with mav and hop_latency_bench")
-    ap.add_argument("--scenario", default=os.path.join(ROOT, "deploy/scenarios/latency_serial.yaml"))
-    ap.add_argument("--out", default="/tmp/latency_chain_bench")
-    args = ap.parse_args()
-    os.makedirs(args.out, exist_ok=True)
-    mav, bench = os.path.join(args.bin, "mav"), os.path.join(args.bin, "hop_latency_bench")
-
+def measure(mav, bench, scenario, out_dir):
+    """One repetition: bare hop, every deployment recorded then unrecorded, bare hop again."""
     before = bare_hop(bench, 210)
-    flights = {d: fly(mav, args.scenario, d, 200 + i, args.out, True) for i, d in enumerate(DEPLOYMENTS)}
-    unrecorded = {d: fly(mav, args.scenario, d, 200 + i, args.out, False) for i, d in enumerate(DEPLOYMENTS)}
+    flights = {d: fly(mav, scenario, d, 200 + i, out_dir, True) for i, d in enumerate(DEPLOYMENTS)}
+    unrecorded = {d: fly(mav, scenario, d, 200 + i, out_dir, False) for i, d in enumerate(DEPLOYMENTS)}
     after = bare_hop(bench, 214)
     bare = {k: (before[k] + after[k]) / 2 for k in ("p50", "p99", "max")}
+    return before, after, bare, flights, unrecorded
 
+
+def ratios(bare, flights, unrecorded, d):
+    """(end to end / 4 bare hops, loop / 5 bare hops, unrecorded loop / 5 bare hops), each (p50, p99)."""
+    e2e = flights[d]["hops"].get("end_to_end")
+    out = [(e2e["p50"] / (CHAIN_HOPS * bare["p50"]), e2e["p99"] / (CHAIN_HOPS * bare["p99"])) if e2e else None]
+    for run in (flights[d], unrecorded[d]):
+        loop = run["loop"]
+        out.append((loop["p50"] / ((CHAIN_HOPS + 1) * bare["p50"]), loop["p99"] / ((CHAIN_HOPS + 1) * bare["p99"]))
+                   if loop else None)
+    return out
+
+
+def print_table(before, after, bare, flights, unrecorded):
     fmt = lambda h: f"{h['p50']:.1f} / {h['p99']:.1f} / {h['max']:.0f}"
+    rt = lambda r: f"{r[0]:.2f}x ; {r[1]:.2f}x" if r else "-"
     names = list(flights)
     print("| hop (p50 / p99 / max, us) | " + " | ".join(names) + " |")
     print("|---|" + "---|" * len(names))
@@ -80,25 +88,47 @@ def main():
         print(f"| {hop} | " + " | ".join(fmt(flights[d]["hops"][hop]) for d in names) + " |")
     print("| loop imu -> plant (plant's measurement) | " +
           " | ".join(fmt(flights[d]["loop"]) if flights[d]["loop"] else "-" for d in names) + " |")
+    print("| without the recorder: loop imu -> plant | " +
+          " | ".join(fmt(unrecorded[d]["loop"]) if unrecorded[d]["loop"] else "-" for d in names) + " |")
     print(f"| bare Fast DDS hop (before {before['p50']:.1f} / {before['p99']:.1f}, after {after['p50']:.1f} / "
           f"{after['p99']:.1f}; mean) | {bare['p50']:.1f} / {bare['p99']:.1f} | |")
-    print("| end to end / (4 bare hops), p50 ; p99 | " + " | ".join(
-        f"{flights[d]['hops']['end_to_end']['p50'] / (CHAIN_HOPS * bare['p50']):.2f}x ; "
-        f"{flights[d]['hops']['end_to_end']['p99'] / (CHAIN_HOPS * bare['p99']):.2f}x" for d in names) + " |")
-    print("| loop / (5 bare hops), p50 ; p99 | " + " | ".join(
-        f"{flights[d]['loop']['p50'] / ((CHAIN_HOPS + 1) * bare['p50']):.2f}x ; "
-        f"{flights[d]['loop']['p99'] / ((CHAIN_HOPS + 1) * bare['p99']):.2f}x" if flights[d]["loop"] else "-"
-        for d in names) + " |")
-    print("| without the recorder: loop imu -> plant | " + " | ".join(
-        fmt(unrecorded[d]["loop"]) if unrecorded[d]["loop"] else "-" for d in names) + " |")
-    print("| without the recorder: loop / (5 bare hops), p50 ; p99 | " + " | ".join(
-        f"{unrecorded[d]['loop']['p50'] / ((CHAIN_HOPS + 1) * bare['p50']):.2f}x ; "
-        f"{unrecorded[d]['loop']['p99'] / ((CHAIN_HOPS + 1) * bare['p99']):.2f}x" if unrecorded[d]["loop"] else "-"
-        for d in names) + " |")
-    print("| without the recorder: stack CPU per simulated second (ms) | " + " | ".join(
-        f"{unrecorded[d]['cpu_ms']:.0f}" for d in names) + " |")
-    print("| stack CPU per simulated second (ms) | " + " | ".join(f"{flights[d]['cpu_ms']:.0f}" for d in names) + " |")
+    r = {d: ratios(bare, flights, unrecorded, d) for d in names}
+    print("| end to end / 4 bare hops (p50 ; p99) | " + " | ".join(rt(r[d][0]) for d in names) + " |")
+    print("| loop / 5 bare hops (p50 ; p99) | " + " | ".join(rt(r[d][1]) for d in names) + " |")
+    print("| without the recorder: loop / 5 bare hops (p50 ; p99) | " + " | ".join(rt(r[d][2]) for d in names) + " |")
+    print("| stack CPU per simulated second, recorded / not (ms) | " + " | ".join(
+        f"{flights[d]['cpu_ms']:.0f} / {unrecorded[d]['cpu_ms']:.0f}" for d in names) + " |")
     print("| SCHED_FIFO in effect | " + " | ".join("yes" if flights[d]["fifo"] else "no" for d in names) + " |")
+    print()
+    return r
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--bin", default=os.path.join(ROOT, "build-rel/bin"), help="directory with mav and hop_latency_bench")
+    ap.add_argument("--scenario", default=os.path.join(ROOT, "deploy/scenarios/latency_serial.yaml"))
+    ap.add_argument("--out", default="/tmp/latency_chain_bench")
+    ap.add_argument("--repeat", type=int, default=3, help="repetitions; the summary gives each ratio's median")
+    args = ap.parse_args()
+    os.makedirs(args.out, exist_ok=True)
+    mav, bench = os.path.join(args.bin, "mav"), os.path.join(args.bin, "hop_latency_bench")
+
+    all_ratios = []
+    for k in range(args.repeat):
+        print(f"### Repetition {k + 1} of {args.repeat}\n")
+        all_ratios.append(print_table(*measure(mav, bench, args.scenario, args.out)))
+    median = lambda v: sorted(v)[len(v) // 2]
+    labels = ["end to end / 4 bare hops", "loop / 5 bare hops", "without the recorder: loop / 5 bare hops"]
+    print(f"### Median over {args.repeat} repetitions (p50 ; p99)\n")
+    print("| ratio | " + " | ".join(DEPLOYMENTS) + " |")
+    print("|---|" + "---|" * len(DEPLOYMENTS))
+    for i, label in enumerate(labels):
+        cells = []
+        for d in DEPLOYMENTS:
+            values = [r[d][i] for r in all_ratios if r[d][i]]
+            cells.append(f"{median([v[0] for v in values]):.2f}x ; {median([v[1] for v in values]):.2f}x"
+                         f" (p50 {min(v[0] for v in values):.2f}-{max(v[0] for v in values):.2f})" if values else "-")
+        print(f"| {label} | " + " | ".join(cells) + " |")
     return 0
 
 
