@@ -1,8 +1,8 @@
 # deploy/deployments/sim_multi_process.yaml scheduled for latency (Linux): the control chain's processes
 # at SCHED_FIFO priority 30 and pinned, estimator and outer loop on CPU 1, plant, rate loop and allocator
-# on CPU 0, so that the recorder, the ground station and builds never preempt the chain and each stage
-# wakes on a warm core. One priority for all: Fast DDS's shared-memory transport spins on inter-process
-# locks, which with different FIFO priorities costs CPU and latency (measured: docs/BENCHMARKS.md). Without
+# on CPU 0: the recorder, the ground station and builds never preempt the chain, and pinned the stack
+# needs less CPU (docs/BENCHMARKS.md). One priority for all: different FIFO priorities along the chain cost more CPU and
+# latency (measured: docs/BENCHMARKS.md; probably Fast DDS's shared-memory locks spinning). Without
 # CAP_SYS_NICE (or root), or with fewer CPUs, each process warns and runs with normal scheduling / anywhere.
 # For real-time flights (scenario `mode: realtime`, e.g. deploy/scenarios/latency_serial.yaml): in lockstep
 # the chain runs flat out and, at SCHED_FIFO, leaves other processes only the kernel's 5 % of these CPUs.
