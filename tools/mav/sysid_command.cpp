@@ -90,6 +90,22 @@ bool write_trace_csv(const std::string& csv, const sysid::SysidEstimator& estima
 
 }  // namespace
 
+namespace {
+// A vehicle file with a parameter that was not identified would not load (or would fly a guess).
+bool all_estimated(const sysid::SysidResult& result, std::FILE* out) {
+  static const char* const kNames[] = {"k_wx", "k_wy", "k_wz", "k_T"};
+  bool ok = true;
+  for (int i = 0; i < 4; ++i) {
+    const auto& e = result.k[static_cast<std::size_t>(i)];
+    if (!e.valid || !std::isfinite(e.value) || !(e.value > 0.0)) {
+      std::fprintf(out, "identified vehicle not written: %s has no valid estimate\n", kNames[i]);
+      ok = false;
+    }
+  }
+  return ok;
+}
+}  // namespace
+
 int identify_recording(const std::string& file, const RecordingOptions& o, std::FILE* out_text) {
   const std::string& vehicle_file = o.vehicle_file;
   const std::string& output = o.output;
@@ -148,6 +164,7 @@ int identify_recording(const std::string& file, const RecordingOptions& o, std::
   }
   if (!o.csv.empty() && !write_trace_csv(o.csv, estimator, truth)) return usage("cannot write " + o.csv);
   if (!output.empty()) {
+    if (!all_estimated(result, out_text)) return 1;
     std::ofstream out(output);
     out << sysid::lumped_vehicle_yaml(setup.vehicle, result, "mav sysid " + file);
     if (!out) return usage("cannot write " + output);
@@ -242,6 +259,7 @@ int run_sysid(const std::vector<std::string>& arguments) {
   print_truth(stdout, result, estimator, truth);
   if (!csv.empty() && !write_trace_csv(csv, estimator, truth)) return usage("cannot write " + csv);
   if (!output.empty()) {
+    if (!all_estimated(result, stdout)) return 1;
     std::ofstream out(output);
     out << sysid::lumped_vehicle_yaml(setup.vehicle, result, "mav sysid --simulate " + vehicle_file);
     if (!out) return usage("cannot write " + output);

@@ -127,6 +127,18 @@ ThrustFit ThrustEstimator::solve(double k_start) const {
     *j = Eigen::Vector2d(-x * inv_sqrt_d - r * theta[0] * v * inv_sqrt_d / d, bias ? -inv_sqrt_d : 0.0);
     return r * inv_sqrt_d;
   };
+  const auto cost = [&](const Eigen::Vector2d& at) {
+    const Eigen::Vector2d current = theta;
+    theta = at;
+    double sum = 0.0;
+    for (const Sample& p : samples_) {
+      Eigen::Vector2d j;
+      const double e = residual(p, &j);
+      sum += e * e;
+    }
+    theta = current;
+    return sum;
+  };
   for (iteration = 1; iteration <= config_.max_iterations; ++iteration) {
     jtj.setZero();
     Eigen::Vector2d jte = Eigen::Vector2d::Zero();
@@ -148,7 +160,14 @@ ThrustFit ThrustEstimator::solve(double k_start) const {
     if (!step.allFinite()) {
       return ThrustFit{};
     }
-    theta += step;
+    // D_i depends on kappa, so a full Gauss-Newton step can overshoot (from a poor warm start it can run
+    // away): halve it until J does not grow and kappa stays positive.
+    Eigen::Vector2d trial = theta + step;
+    for (int halving = 0; halving < 40 && !(trial[0] > 0.0 && cost(trial) <= chi2); ++halving) {
+      step *= 0.5;
+      trial = theta + step;
+    }
+    theta = trial;
     if (std::abs(step[0]) <= 1e-12 * std::abs(theta[0]) && std::abs(step[1]) <= 1e-12) {
       converged = true;
       break;

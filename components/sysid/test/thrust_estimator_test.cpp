@@ -101,6 +101,21 @@ TEST(ThrustEstimator, SolutionMinimizesTheProfileLikelihood) {
   EXPECT_LT(ml.iterations, 20);
 }
 
+// A warm start far off (a poor early estimate streamed into the next solve) still converges to the same
+// point: steps that would increase the likelihood cost are halved instead of taken.
+TEST(ThrustEstimator, FarWarmStartsConvergeToTheSameSolution) {
+  std::mt19937_64 rng(kSeed + 5);
+  const Synthetic d = make_data(20.0, 480.0, 590.0, &rng);
+  const ThrustFit ml = d.estimator.solve();
+  ASSERT_TRUE(ml.valid);
+  for (double factor : {0.01, 0.2, 5.0, 100.0}) {
+    const ThrustFit far = d.estimator.solve(factor * ml.k_T);
+    ASSERT_TRUE(far.valid) << factor;
+    EXPECT_NEAR(far.k_T / ml.k_T, 1.0, 1e-9) << factor;
+    EXPECT_NEAR(far.accel_bias, ml.accel_bias, 1e-6) << factor;
+  }
+}
+
 // Without the bias term the fit is y = k_T s (the paper's form with bias-corrected readings).
 TEST(ThrustEstimator, WithoutBiasTermFitsThroughTheOrigin) {
   ThrustEstimatorConfig c;
