@@ -93,7 +93,6 @@ bool write_trace_csv(const std::string& csv, const sysid::SysidEstimator& estima
 namespace {
 // A vehicle file with a parameter that was not identified would not load (or would fly a guess).
 bool all_estimated(const sysid::SysidResult& result, std::FILE* out) {
-  static const char* const kNames[] = {"k_wx", "k_wy", "k_wz", "k_T"};
   bool ok = true;
   for (int i = 0; i < 4; ++i) {
     const auto& e = result.k[static_cast<std::size_t>(i)];
