@@ -38,15 +38,13 @@ std::string components_of(const runtime::ProcessSpec& spec) {
 
 pid_t spawn_process(const runtime::DeployedProcess& p, int domain) {
   std::vector<std::string> argv{"mav", "run", p.file, "--domain", std::to_string(domain)};
-  if (p.realtime_priority_set) {
+  if (p.scheduling.realtime_priority) {
     argv.push_back("--realtime-priority");
     argv.push_back(std::to_string(p.spec.realtime_priority));
   }
-  if (p.cpus_set) {
-    std::string list;
-    for (int c : p.spec.cpus) list += (list.empty() ? "" : ",") + std::to_string(c);
+  if (p.scheduling.cpus) {
     argv.push_back("--cpus");
-    argv.push_back(list);
+    argv.push_back(runtime::cpu_list(p.spec.cpus));
   }
   for (const auto& c : p.spec.components) {
     for (const auto& o : c.overrides) {  // each process gets the overrides of its own components

@@ -112,13 +112,20 @@ bool take_option(std::vector<std::string>* args, const std::string& name, std::s
   return false;
 }
 
+// The value of `option` as an integer in lo..hi. @throws std::invalid_argument naming the option.
+int parse_int_in(const std::string& option, const std::string& v, long lo, long hi) {
+  char* end = nullptr;
+  const long x = std::strtol(v.c_str(), &end, 10);
+  if (v.empty() || *end != '\0' || x < lo || x > hi) {
+    throw std::invalid_argument(option + ": expected " + std::to_string(lo) + ".." + std::to_string(hi) + ", got '" + v + "'");
+  }
+  return static_cast<int>(x);
+}
+
 bool take_domain(std::vector<std::string>* args, int* domain) {
   std::string v;
   if (!take_option(args, "--domain", &v)) return false;
-  char* end = nullptr;
-  const long id = std::strtol(v.c_str(), &end, 10);
-  if (v.empty() || *end != '\0' || id < 0 || id > 232) throw std::invalid_argument("--domain: expected 0..232, got '" + v + "'");
-  *domain = static_cast<int>(id);
+  *domain = parse_int_in("--domain", v, 0, 232);
   return true;
 }
 
@@ -127,32 +134,21 @@ int cmd_run(std::vector<std::string> args) {
   take_domain(&args, &domain);
   std::string profile;
   take_option(&args, "--profile", &profile);
-  std::string priority_text;
   int priority = -1;
-  if (take_option(&args, "--realtime-priority", &priority_text)) {
-    char* end = nullptr;
-    const long p = std::strtol(priority_text.c_str(), &end, 10);
-    if (priority_text.empty() || *end != '\0' || p < 0 || p > 99) {
-      std::fprintf(stderr, "mav run: --realtime-priority: expected 0..99, got '%s'\n", priority_text.c_str());
-      return kExitConfig;
-    }
-    priority = static_cast<int>(p);
-  }
-  std::string cpus_text;
   std::vector<int> cpus;
-  if (take_option(&args, "--cpus", &cpus_text)) {
-    for (std::size_t start = 0; start <= cpus_text.size();) {
-      const std::size_t comma = std::min(cpus_text.find(',', start), cpus_text.size());
-      const std::string item = cpus_text.substr(start, comma - start);
-      char* end = nullptr;
-      const long c = std::strtol(item.c_str(), &end, 10);
-      if (item.empty() || *end != '\0' || c < 0 || c >= CPU_SETSIZE) {
-        std::fprintf(stderr, "mav run: --cpus: expected CPU numbers like 0,1, got '%s'\n", cpus_text.c_str());
-        return kExitConfig;
+  try {
+    std::string text;
+    if (take_option(&args, "--realtime-priority", &text)) priority = parse_int_in("--realtime-priority", text, 0, 99);
+    if (take_option(&args, "--cpus", &text)) {
+      for (std::size_t start = 0; start <= text.size();) {  // 0,1,...
+        const std::size_t comma = std::min(text.find(',', start), text.size());
+        cpus.push_back(parse_int_in("--cpus", text.substr(start, comma - start), 0, CPU_SETSIZE - 1));
+        start = comma + 1;
       }
-      cpus.push_back(static_cast<int>(c));
-      start = comma + 1;
     }
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "mav run: %s\n", e.what());
+    return kExitConfig;
   }
   std::vector<mavstack::runtime::ConfigOverride> overrides;
   for (std::string text; take_option(&args, "--set", &text);) {

@@ -40,12 +40,7 @@ Deployment load_deployment(const config::ConfigNode& root, const ComponentRegist
             "expected immediately or after_discovery, got '" + start + "'");
     dp.start = start == "immediately" ? StartOrder::kImmediately : StartOrder::kAfterDiscovery;
     dp.spec = load_process_file(dp.file, registry, overrides);
-    if (p.read_optional("realtime_priority", &dp.spec.realtime_priority)) {
-      p.check(dp.spec.realtime_priority >= 0 && dp.spec.realtime_priority <= 99, "realtime_priority",
-              "must be in 0..99 (0: normal scheduling, 1..99: SCHED_FIFO priority)");
-      dp.realtime_priority_set = true;
-    }
-    dp.cpus_set = read_cpus(p, &dp.spec.cpus);
+    dp.scheduling = read_scheduling(p, &dp.spec);
     p.check(names.insert(dp.spec.name).second, "file", "process name '" + dp.spec.name + "' is used twice");
     d.processes.push_back(std::move(dp));
   }

@@ -111,11 +111,24 @@ void check_overrides_applied(const std::vector<ConfigOverride>& overrides, const
   }
 }
 
-bool read_cpus(const config::ConfigNode& node, std::vector<int>* cpus) {
-  if (!node.read_optional("cpus", cpus)) return false;
-  node.check(!cpus->empty(), "cpus", "expected a non-empty list of CPU numbers (leave the key out for any CPU)");
-  for (int c : *cpus) node.check(c >= 0 && c < CPU_SETSIZE, "cpus", "CPU " + std::to_string(c) + " is not a CPU number");
-  return true;
+SchedulingKeys read_scheduling(const config::ConfigNode& node, ProcessSpec* spec) {
+  SchedulingKeys found;
+  found.realtime_priority = node.read_optional("realtime_priority", &spec->realtime_priority);
+  node.check(spec->realtime_priority >= 0 && spec->realtime_priority <= 99, "realtime_priority",
+             "must be in 0..99 (0: normal scheduling, 1..99: SCHED_FIFO priority)");
+  found.cpus = node.read_optional("cpus", &spec->cpus);
+  node.check(!found.cpus || !spec->cpus.empty(), "cpus",
+             "expected a non-empty list of CPU numbers (leave the key out for any CPU)");
+  for (int c : spec->cpus) {
+    node.check(c >= 0 && c < CPU_SETSIZE, "cpus", "CPU " + std::to_string(c) + " is not a CPU number");
+  }
+  return found;
+}
+
+std::string cpu_list(const std::vector<int>& cpus) {
+  std::string list;
+  for (int c : cpus) list += (list.empty() ? "" : ",") + std::to_string(c);
+  return list;
 }
 
 ProcessSpec load_process_spec(const config::ConfigNode& root, const ComponentRegistry& registry,
@@ -137,10 +150,7 @@ ProcessSpec load_process_spec(const config::ConfigNode& root, const ComponentReg
   proc.check(spec.duration_s >= 0.0, "duration_s", "must be >= 0 (0: run until stopped)");
   proc.read_optional("status_period_s", &spec.status_period_s);
   proc.check(spec.status_period_s > 0.0, "status_period_s", "must be > 0");
-  proc.read_optional("realtime_priority", &spec.realtime_priority);
-  read_cpus(proc, &spec.cpus);
-  proc.check(spec.realtime_priority >= 0 && spec.realtime_priority <= 99, "realtime_priority",
-             "must be in 0..99 (0: normal scheduling, 1..99: SCHED_FIFO priority)");
+  read_scheduling(proc, &spec);
 
   const config::ConfigNode list = root.child("components");
   if (!list.is_sequence() || list.size() == 0) list.fail("expected a non-empty list of components");
@@ -200,15 +210,12 @@ static void apply_scheduling(const ProcessSpec& spec) {
   if (!spec.cpus.empty()) {
     cpu_set_t set;
     CPU_ZERO(&set);
-    std::string list;
-    for (int c : spec.cpus) {
-      CPU_SET(c, &set);
-      list += (list.empty() ? "" : ",") + std::to_string(c);
-    }
+    for (int c : spec.cpus) CPU_SET(c, &set);
     if (sched_setaffinity(0, sizeof set, &set) != 0) {
-      log::warn(spec.name, "cannot run on CPUs " + list + ": " + std::strerror(errno) + "; running on any CPU");
+      log::warn(spec.name, "cannot run on CPUs " + cpu_list(spec.cpus) + ": " + std::strerror(errno) +
+                               "; running on any CPU");
     } else {
-      log::info(spec.name, "on CPUs " + list);
+      log::info(spec.name, "on CPUs " + cpu_list(spec.cpus));
     }
   }
   if (spec.realtime_priority > 0) {

@@ -118,25 +118,19 @@ ThrustFit ThrustEstimator::solve(double k_start) const {
   // (x_i, v_i: s~_i and v_i in units of s0): J(k_T, b) = sum e_i^2 of the class comment.
   // Residual e_i and its gradient j_i; de/dkappa includes the kappa-dependence of D_i (the regressor
   // noise enters through k_T).
-  const auto residual = [&](const Sample& p, Eigen::Vector2d* j) {
+  const auto residual = [&](const Sample& p, const Eigen::Vector2d& at, Eigen::Vector2d* j) {
     const double x = p.s / s0;
     const double v = p.var_s / s0_squared;
-    const double d = var_y + theta[0] * theta[0] * v;
+    const double d = var_y + at[0] * at[0] * v;
     const double inv_sqrt_d = 1.0 / std::sqrt(d);
-    const double r = p.y - theta[0] * x - theta[1];
-    *j = Eigen::Vector2d(-x * inv_sqrt_d - r * theta[0] * v * inv_sqrt_d / d, bias ? -inv_sqrt_d : 0.0);
+    const double r = p.y - at[0] * x - at[1];
+    *j = Eigen::Vector2d(-x * inv_sqrt_d - r * at[0] * v * inv_sqrt_d / d, bias ? -inv_sqrt_d : 0.0);
     return r * inv_sqrt_d;
   };
   const auto cost = [&](const Eigen::Vector2d& at) {
-    const Eigen::Vector2d current = theta;
-    theta = at;
     double sum = 0.0;
-    for (const Sample& p : samples_) {
-      Eigen::Vector2d j;
-      const double e = residual(p, &j);
-      sum += e * e;
-    }
-    theta = current;
+    Eigen::Vector2d j;
+    for (const Sample& p : samples_) sum += std::pow(residual(p, at, &j), 2);
     return sum;
   };
   for (iteration = 1; iteration <= config_.max_iterations; ++iteration) {
@@ -145,7 +139,7 @@ ThrustFit ThrustEstimator::solve(double k_start) const {
     chi2 = 0.0;
     for (const Sample& p : samples_) {
       Eigen::Vector2d j;
-      const double e = residual(p, &j);
+      const double e = residual(p, theta, &j);
       jtj += j * j.transpose();
       jte += j * e;
       chi2 += e * e;
@@ -181,7 +175,7 @@ ThrustFit ThrustEstimator::solve(double k_start) const {
   std::size_t in_block = 0;
   for (const Sample& p : samples_) {
     Eigen::Vector2d j;
-    const double e = residual(p, &j);
+    const double e = residual(p, theta, &j);
     block += j * e;
     if (++in_block == static_cast<std::size_t>(config_.block_samples)) {
       meat += block * block.transpose();

@@ -19,8 +19,7 @@ struct DeployedProcess {
   RestartPolicy restart{RestartPolicy::kNever};
   int max_restarts{3};         // on-failure: give up (and stop everything) after this many restarts
   StartOrder start{StartOrder::kImmediately};
-  bool realtime_priority_set{false};  // the deployment overrides the process file's realtime_priority
-  bool cpus_set{false};               // ... and its cpus
+  SchedulingKeys scheduling;    // the keys this entry overrides in the process file
   ProcessSpec spec;            // the loaded process file (realtime_priority, cpus as the deployment says)
 };
 

@@ -65,8 +65,16 @@ struct ProcessResult {
   std::vector<ComponentReport> components;
 };
 
-/// Reads an optional `cpus:` list (CPU numbers) of `node`; true if present. @throws config::ConfigError.
-bool read_cpus(const config::ConfigNode& node, std::vector<int>* cpus);
+/// Which of the scheduling keys a file gave.
+struct SchedulingKeys {
+  bool realtime_priority{false};
+  bool cpus{false};
+};
+/// Reads the optional `realtime_priority` and `cpus` keys of `node` (a process file's `process:` or a
+/// deployment entry) into `spec`. @throws config::ConfigError.
+SchedulingKeys read_scheduling(const config::ConfigNode& node, ProcessSpec* spec);
+/// "0,1": as `mav run --cpus` takes them.
+std::string cpu_list(const std::vector<int>& cpus);
 
 /// Runs the process until `stop` becomes true, the duration passes, or all components finished.
 /// Creates exactly one participant. @throws std::runtime_error if DDS entities cannot be created.
