@@ -15,8 +15,8 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <fastdds/rtps/builtin/data/ReaderProxyData.h>
-#include <fastdds/rtps/common/WriteParams.h>
 #include <fastdds/rtps/builtin/data/WriterProxyData.h>
+#include <fastdds/rtps/common/WriteParams.h>
 #include <fastdds/rtps/participant/ParticipantDiscoveryInfo.h>
 #include <fastdds/rtps/reader/ReaderDiscoveryInfo.h>
 #include <fastdds/rtps/writer/WriterDiscoveryInfo.h>
@@ -317,8 +317,13 @@ Participant::Participant(const ParticipantOptions& options) : impl_(std::make_un
   }
   qos.name(options.name);
   // Without data_on_readers: a participant listener that takes it swallows every reader's on_data_available.
+  // Without the deadline statuses (it does not handle them): Fast DDS 2.9.1 hands a deadline missed while an
+  // endpoint is deleted (its own listener already unset) to the participant's listener through the wrong
+  // type and crashes in DataWriterImpl::deadline_missed (seen in tests; eProsima/Fast-DDS#3423, fixed later).
   p.participant = factory->create_participant(static_cast<fdds::DomainId_t>(p.domain_id), qos, &p,
-                                              fdds::StatusMask::all() >> fdds::StatusMask::data_on_readers());
+                                              fdds::StatusMask::all() >> fdds::StatusMask::data_on_readers() >>
+                                                  fdds::StatusMask::offered_deadline_missed() >>
+                                                  fdds::StatusMask::requested_deadline_missed());
   if (p.participant == nullptr) {
     throw std::runtime_error("cannot create participant '" + options.name + "' on domain " +
                              std::to_string(p.domain_id) + " with profile '" + options.profile + "'");
@@ -452,7 +457,9 @@ WriterCore::WriterCore(Participant& participant, std::string_view topic_key, con
 WriterCore::~WriterCore() {
   if (impl_->route) {
     const frtps::rtps::GUID_t guid = impl_->writer->guid();
-    impl_->route->edit([&](LocalRoute::Members& m) { m.writers.erase(std::remove(m.writers.begin(), m.writers.end(), guid), m.writers.end()); });
+    impl_->route->edit([&](LocalRoute::Members& m) {
+      m.writers.erase(std::remove(m.writers.begin(), m.writers.end(), guid), m.writers.end());
+    });
   }
   impl_->writer->set_listener(nullptr);
   impl_->participant->publisher->delete_datawriter(impl_->writer);
@@ -506,16 +513,23 @@ struct ReaderCore::Impl : public fdds::DataReaderListener {
   Callback callback;
   std::shared_ptr<LocalSink> sink{std::make_shared<LocalSink>()};  // its mutex guards buffer and callback
   std::shared_ptr<LocalRoute> route;                                 // null: DDS only
+  frtps::rtps::GuidPrefix_t own_prefix;                              // this participant's
   MatchState state;
+
+  void accept(const void* sample, const SampleInfo& sample_info) {  // sink->mutex held
+    ++state.samples;
+    callback(sample, sample_info);
+  }
 
   void on_data_available(fdds::DataReader* r) override {
     std::lock_guard<std::mutex> lock(sink->mutex);
     fdds::SampleInfo si;
     while (r->take_next_sample(buffer, &si) == ReturnCode_t::RETCODE_OK) {
       if (!si.valid_data) continue;
-      if (route && route->has_writer(si.sample_identity.writer_guid())) continue;  // delivered in-process already
-      ++state.samples;
-      callback(buffer, SampleInfo{to_ns(si.source_timestamp), to_ns(si.reception_timestamp)});
+      const frtps::rtps::GUID_t& writer = si.sample_identity.writer_guid();
+      // Delivered in-process already; only this participant's writers can be on its route.
+      if (route && writer.guidPrefix == own_prefix && route->has_writer(writer)) continue;
+      accept(buffer, SampleInfo{to_ns(si.source_timestamp), to_ns(si.reception_timestamp)});
     }
   }
   void on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus& s) override {
@@ -559,10 +573,8 @@ ReaderCore::ReaderCore(Participant& participant, std::string_view topic_key, con
     throw std::runtime_error("cannot create DataReader on topic '" + r.dds_name + "' with profile '" + r.profile + "'");
   }
   if (qos.durability().kind == fdds::VOLATILE_DURABILITY_QOS) {
-    r.sink->deliver = [&r](const void* sample, const SampleInfo& info) {
-      ++r.state.samples;
-      r.callback(sample, info);
-    };
+    r.sink->deliver = [&r](const void* sample, const SampleInfo& info) { r.accept(sample, info); };
+    r.own_prefix = r.reader->guid().guidPrefix;
     r.route = r.participant->route_for(r.dds_name, r.profile);
     r.route->edit([&](LocalRoute::Members& m) { m.sinks.push_back(r.sink); });
   }
