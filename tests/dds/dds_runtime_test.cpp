@@ -290,5 +290,27 @@ TEST(Composition, ChainRunsNestedAndLatchedTopicsKeepTheirHistory) {
   EXPECT_TRUE(wait_until([&] { return got.load() == 5; }, kMatchTimeoutS));
 }
 
+// A writer that stops publishing misses its offered deadline and its reader the requested one: the
+// endpoints' own listeners count both (the participant listener leaves deadline statuses to them).
+TEST(Endpoints, StoppedWriterMissesDeadlinesOnBothSides) {
+  dds::Participant a = make_participant(192, "source");
+  dds::Participant b = make_participant(192, "sink");
+  dds::Writer<msg::ImuSample> writer(a, "imu");
+  std::atomic<int> got{0};
+  dds::Reader<msg::ImuSample> reader(b, "imu", [&](const msg::ImuSample&, const dds::SampleInfo&) { ++got; });
+  ASSERT_TRUE(writer.wait_for_matched(1, kMatchTimeoutS));
+  ASSERT_TRUE(reader.wait_for_matched(1, kMatchTimeoutS));
+  for (int i = 0; i < 20 && got.load() == 0; ++i) {
+    msg::ImuSample s;
+    writer.publish(s);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  ASSERT_GT(got.load(), 0);
+  const double deadline_s = writer.topic().deadline_s();
+  ASSERT_GT(deadline_s, 0.0);
+  EXPECT_TRUE(wait_until([&] { return writer.counters().deadline_misses > 0 && reader.counters().deadline_misses > 0; },
+                         20 * deadline_s + 2.0));
+}
+
 }  // namespace
 }  // namespace mavstack
