@@ -118,9 +118,11 @@
   </data_reader>
 
   <!-- Telemetry for evaluation and recording (ground truth): best effort, but deep enough that a
-       descheduled reader (scenario runner, recorder) does not have samples overwritten at 1 kHz. -->
+       descheduled reader (scenario runner, recorder) does not have samples overwritten: 1 s at 1 kHz,
+       ~100 ms of a lockstep flight at ~10x real time (with depth 64, mav fly lost up to 9 % of a
+       composed lockstep flight's ground truth on a busy 2-core machine). -->
   <data_writer profile_name="telemetry">
-    <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
+    <topic><historyQos><kind>KEEP_LAST</kind><depth>1000</depth></historyQos></topic>
     <qos>
       <reliability><kind>BEST_EFFORT</kind></reliability>
       <durability><kind>VOLATILE</kind></durability>
@@ -128,7 +130,7 @@
     <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
   </data_writer>
   <data_reader profile_name="telemetry">
-    <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
+    <topic><historyQos><kind>KEEP_LAST</kind><depth>1000</depth></historyQos></topic>
     <qos>
       <reliability><kind>BEST_EFFORT</kind></reliability>
       <durability><kind>VOLATILE</kind></durability>

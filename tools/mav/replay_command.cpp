@@ -173,11 +173,11 @@ int run_replay(const std::vector<std::string>& args, const std::atomic<bool>& st
     const std::string& key = rec.messages[s.index].topic;
     if (writers.count(key) != 0) continue;
     const msg::TypeEntry* type = msg::find_type(dds::TopicCatalog::builtin().get(key).type);
-    // Best-effort topics get the telemetry writer profile (same policies, keep-last 64): a best-effort
+    // Best-effort topics get the telemetry writer profile (same policies, keep-last 1000): a best-effort
     // reader in another process that falls behind loses what the writer's history no longer holds. With the
     // control profile's depth 1 a re-run estimator lost up to a third of a 2 kHz imu replay on a loaded
-    // machine, with depth 64 only stalls longer than about 64 samples lose any. History depth is not a
-    // request/offered policy: every reader of the topic still matches.
+    // machine; with a deep history only long stalls lose any. History depth is not a request/offered
+    // policy: every reader of the topic still matches.
     dds::EndpointOptions eopts;
     const std::string& profile = dds::TopicCatalog::builtin().get(key).qos_profile;
     if (profile == "control" || profile == "sensor") eopts.qos_profile = "telemetry";
