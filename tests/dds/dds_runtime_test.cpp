@@ -290,8 +290,8 @@ TEST(Composition, ChainRunsNestedAndLatchedTopicsKeepTheirHistory) {
   EXPECT_TRUE(wait_until([&] { return got.load() == 5; }, kMatchTimeoutS));
 }
 
-// A writer that stops publishing misses its offered deadline and its reader the requested one: the
-// endpoints' own listeners count both (the participant listener leaves deadline statuses to them).
+// A writer that stops publishing misses its deadline and so does its reader in the other participant: each
+// participant's DeadlineMonitor counts both (the runtime's deadline monitoring, not the DDS QoS).
 TEST(Endpoints, StoppedWriterMissesDeadlinesOnBothSides) {
   dds::Participant a = make_participant(192, "source");
   dds::Participant b = make_participant(192, "sink");

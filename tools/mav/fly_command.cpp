@@ -274,7 +274,9 @@ int run_fly(const std::vector<std::string>& in, const std::atomic<bool>& stop) {
   });
   };
 
-  dds::Reader<msg::VehicleState> states(participant, "vehicle_state", [&](const msg::VehicleState& v, const dds::SampleInfo&) {
+  // Only the first ok state is needed: the reader is deleted once it came (one 1 kHz reader fewer for the
+  // estimator to serve during the flight).
+  auto states = std::make_unique<dds::Reader<msg::VehicleState>>(participant, "vehicle_state", [&](const msg::VehicleState& v, const dds::SampleInfo&) {
     if ((v.status_flags() & msg::STATE_OK) == 0u) return;
     std::lock_guard<std::mutex> lock(flight.m);
     if (!flight.state_ok) {
@@ -329,6 +331,7 @@ int run_fly(const std::vector<std::string>& in, const std::atomic<bool>& stop) {
       failure = "the vehicle state never became ok (estimator not initialized)";
     }
   }
+  states.reset();
   // Phase boundaries are fixed in simulated time, so that a lockstep flight does not depend on how fast
   // this process reacts: each request is stamped with its phase's start (the service starts the trajectory
   // there) and sent once the previous trajectory has finished moving, i.e. during the previous phase's

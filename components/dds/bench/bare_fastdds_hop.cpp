@@ -1,5 +1,7 @@
 // The reference side of hop_latency_bench: the publisher and subscriber as the Fast DDS examples write them,
-// with the same XML file, profiles, type and deadline as the runtime, so the two differ only by our layer.
+// with the same XML file, profiles and type as the runtime, so the two differ only by our layer. No DDS
+// deadline on either side: the runtime monitors its topics' deadlines itself (DeadlineMonitor), which is
+// part of the layer measured.
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -111,7 +113,6 @@ bool run_bare_publisher(const HopConfig& c, const PeerReady& peer_ready) {
   if (publisher->get_datawriter_qos_from_profile(c.qos_profile, qos) != ReturnCode_t::RETCODE_OK) {
     throw std::runtime_error("bare: no data_writer profile '" + c.qos_profile + "'");
   }
-  qos.deadline().period = eprosima::fastrtps::Duration_t(c.deadline_s);
   WriterListener listener;
   fdds::DataWriter* writer =
       publisher->create_datawriter(p.topic, qos, &listener, fdds::StatusMask::publication_matched());
@@ -131,7 +132,6 @@ bool run_bare_subscriber(const HopConfig& c, HopRecorder& recorder, const std::f
   if (subscriber->get_datareader_qos_from_profile(c.qos_profile, qos) != ReturnCode_t::RETCODE_OK) {
     throw std::runtime_error("bare: no data_reader profile '" + c.qos_profile + "'");
   }
-  qos.deadline().period = eprosima::fastrtps::Duration_t(c.deadline_s);
   ReaderListener listener(recorder);
   fdds::DataReader* reader = subscriber->create_datareader(
       p.topic, qos, &listener, fdds::StatusMask::data_available() << fdds::StatusMask::subscription_matched());

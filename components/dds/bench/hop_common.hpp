@@ -21,7 +21,6 @@ struct HopConfig {
   std::string participant_profile;  // e.g. "mavstack_localhost"
   std::string topic_name;           // DDS name, e.g. "mavstack/imu"
   std::string qos_profile;          // data_writer / data_reader profile, e.g. "control"
-  double deadline_s{0.0};           // rate-derived deadline the runtime adds to the profile
   double rate_hz{1000.0};
   int warmup{200};                  // samples published first and not counted
   int count{5000};                  // samples counted

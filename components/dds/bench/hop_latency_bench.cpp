@@ -1,5 +1,5 @@
 // hop_latency_bench: one-hop latency of the 'imu' topic at 1 kHz between two processes, through our runtime
-// (dds::Writer / dds::Reader) and through bare Fast DDS with the same type, XML profiles and deadline.
+// (dds::Writer / dds::Reader) and through bare Fast DDS with the same type and XML profiles.
 // The parent publishes; for every run it forks+execs itself as the subscriber (--role sub), which measures
 // clock::now_ns() on reception minus the stamp taken just before write() (CLOCK_MONOTONIC is host-wide)
 // and reports back over a pipe. Runs alternate runtime, bare, runtime, bare... each on its own domain.
@@ -92,7 +92,6 @@ HopConfig config_for(const Options& o, const std::string& qos_file) {
   c.participant_profile = kParticipantProfile;
   c.topic_name = t.dds_name;
   c.qos_profile = t.qos_profile;
-  c.deadline_s = t.deadline_s();
   c.rate_hz = t.rate_hz;
   c.warmup = o.warmup;
   c.count = o.count;
@@ -332,7 +331,8 @@ int parent_main(const Options& o) {
   if (o.data_sharing == "off") qos_file = data_sharing_off_copy(qos_file);
   const HopConfig base = config_for(o, qos_file);
   std::cout << "hop_latency_bench: topic '" << base.topic_name << "' (" << base.rate_hz << " Hz, profile '"
-            << base.qos_profile << "', deadline " << base.deadline_s * 1e3 << " ms), participant profile '"
+            << base.qos_profile << "'; ours monitors a "
+            << dds::TopicCatalog::builtin().get(kTopicKey).deadline_s() * 1e3 << " ms deadline), participant profile '"
             << base.participant_profile << "', data sharing " << o.data_sharing << ", " << o.count
             << " samples per run after " << o.warmup << " warm-up, " << o.rounds << " rounds, domains "
             << o.domain_base << ".." << o.domain_base + 2 * o.rounds - 1 << "\nqos file: " << qos_file << "\n\n";

@@ -26,6 +26,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <cstdlib>
 #include <fstream>
@@ -36,6 +37,7 @@
 #include <stdexcept>
 
 #include "mavstack/common/log.hpp"
+#include "mavstack/dds/deadline_monitor.hpp"
 #include "mavstack/dds/endpoint.hpp"
 #include "mavstack/dds/participant.hpp"
 
@@ -64,10 +66,11 @@ std::string duration_text(const frtps::Duration_t& d) {
   s << d.to_ns() / 1e6 << " ms";
   return s.str();
 }
+// `monitored`: the deadline the runtime monitors (DeadlineMonitor) rather than a DDS QoS.
 std::string summary(fdds::ReliabilityQosPolicyKind r, fdds::DurabilityQosPolicyKind d, const frtps::Duration_t& dl,
-                    int depth) {
+                    int depth, bool monitored = false) {
   std::string s = "{reliability: " + reliability_name(r) + ", durability: " + durability_name(d) +
-                  ", deadline: " + duration_text(dl);
+                  ", deadline: " + duration_text(dl) + (monitored && dl != frtps::c_TimeInfinite ? " (runtime)" : "");
   if (depth > 0) s += ", history: KEEP_LAST " + std::to_string(depth);
   return s + "}";
 }
@@ -189,6 +192,7 @@ struct Participant::Impl : public fdds::DomainParticipantListener {
   std::map<std::string, std::vector<RemoteEndpoint>> remote;      // by DDS topic name
   std::vector<QosProblem> problems;
   std::map<std::string, std::shared_ptr<LocalRoute>> routes;      // by DDS topic name + QoS profile
+  DeadlineMonitor deadlines;                                      // the endpoints' deadlines
 
   std::shared_ptr<LocalRoute> route_for(const std::string& dds_name, const std::string& profile) {
     std::lock_guard<std::mutex> lock(mutex);
@@ -301,7 +305,7 @@ std::string describe_topic_qos(const TopicInfo& topic, const std::string& qos_fi
   const frtps::Duration_t deadline =
       topic.deadline_s() > 0.0 ? frtps::Duration_t(topic.deadline_s()) : frtps::c_TimeInfinite;
   return summary(attributes.qos.m_reliability.kind, attributes.qos.m_durability.kind, deadline,
-                 attributes.topic.historyQos.depth);
+                 attributes.topic.historyQos.depth, true);
 }
 
 Participant::Participant(const ParticipantOptions& options) : impl_(std::make_unique<Impl>()) {
@@ -359,7 +363,8 @@ struct MatchState {
   mutable std::mutex mutex;
   mutable std::condition_variable cv;
   int matched{0};
-  std::atomic<std::uint64_t> samples{0}, deadline_misses{0}, lost{0}, incompatible{0};
+  std::atomic<std::uint64_t> samples{0}, lost{0}, incompatible{0};
+  std::unique_ptr<DeadlineWatch> deadline;  // null: the topic has none
 
   void set(int count) {
     {
@@ -377,7 +382,7 @@ struct MatchState {
     return cv.wait_for(lock, std::chrono::duration<double>(timeout_s), [&] { return matched >= count; });
   }
   EndpointCounters counters() const {
-    return EndpointCounters{samples.load(), deadline_misses.load(), lost.load(), incompatible.load()};
+    return EndpointCounters{samples.load(), deadline ? deadline->misses.load() : 0u, lost.load(), incompatible.load()};
   }
 };
 
@@ -392,6 +397,17 @@ const TopicInfo& checked_topic(std::string_view key, const msg::TypeEntry& type)
 frtps::Duration_t deadline_of(const TopicInfo& info) {
   const double s = info.deadline_s();
   return s > 0.0 ? frtps::Duration_t(s) : frtps::c_TimeInfinite;
+}
+
+// The topic's deadline is monitored by the participant's DeadlineMonitor, not set as DDS QoS: Fast DDS
+// restarts its deadline timer on the event thread for every sample (deadline_monitor.hpp).
+void watch_deadline(Participant::Impl& p, const TopicInfo& info, MatchState& state) {
+  if (info.deadline_s() <= 0.0) return;
+  state.deadline = std::make_unique<DeadlineWatch>(static_cast<std::int64_t>(std::llround(info.deadline_s() * 1e9)));
+  p.deadlines.add(state.deadline.get());
+}
+void unwatch_deadline(Participant::Impl& p, MatchState& state) {
+  if (state.deadline) p.deadlines.remove(state.deadline.get());
 }
 }  // namespace
 
@@ -417,9 +433,6 @@ struct WriterCore::Impl : public fdds::DataWriterListener {
   void on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus& s) override {
     state.set(s.current_count);
   }
-  void on_offered_deadline_missed(fdds::DataWriter*, const fdds::OfferedDeadlineMissedStatus& s) override {
-    state.deadline_misses = static_cast<std::uint64_t>(s.total_count);
-  }
   void on_offered_incompatible_qos(fdds::DataWriter*, const fdds::OfferedIncompatibleQosStatus& s) override {
     ++state.incompatible;
     participant->report_incompatible(dds_name, true, local_qos, s.last_policy_id);
@@ -440,13 +453,13 @@ WriterCore::WriterCore(Participant& participant, std::string_view topic_key, con
     throw std::runtime_error("topic '" + w.dds_name + "': data_writer profile '" + w.profile + "' not found in '" +
                              w.participant->qos_file + "'");
   }
-  qos.deadline().period = deadline_of(*w.info);
-  w.local_qos = summary(qos.reliability().kind, qos.durability().kind, qos.deadline().period, qos.history().depth);
+  w.local_qos = summary(qos.reliability().kind, qos.durability().kind, deadline_of(*w.info), qos.history().depth, true);
   fdds::Topic* topic = w.participant->topic_for(w.dds_name, type);
   w.writer = w.participant->publisher->create_datawriter(topic, qos, &w, fdds::StatusMask::all());
   if (w.writer == nullptr) {
     throw std::runtime_error("cannot create DataWriter on topic '" + w.dds_name + "' with profile '" + w.profile + "'");
   }
+  watch_deadline(*w.participant, *w.info, w.state);
   if (qos.durability().kind == fdds::VOLATILE_DURABILITY_QOS) {
     w.route = w.participant->route_for(w.dds_name, w.profile);
     const frtps::rtps::GUID_t guid = w.writer->guid();
@@ -461,6 +474,7 @@ WriterCore::~WriterCore() {
       m.writers.erase(std::remove(m.writers.begin(), m.writers.end(), guid), m.writers.end());
     });
   }
+  unwatch_deadline(*impl_->participant, impl_->state);
   impl_->writer->set_listener(nullptr);
   impl_->participant->publisher->delete_datawriter(impl_->writer);
 }
@@ -469,6 +483,7 @@ bool WriterCore::write(const void* sample) {
   Impl& w = *impl_;
   frtps::rtps::Time_t stamp;
   frtps::rtps::Time_t::now(stamp);  // the DDS clock, as for samples of other processes
+  if (w.state.deadline) w.participant->deadlines.note_sample(*w.state.deadline);
   ThreadDelivery& td = t_delivery;
   // Queued before the local delivery, so that the deferred writes go out in publish order.
   if (td.depth > 0) td.deferred.push_back({&w, w.type->copy_sample(sample), stamp});
@@ -518,6 +533,7 @@ struct ReaderCore::Impl : public fdds::DataReaderListener {
 
   void accept(const void* sample, const SampleInfo& sample_info) {  // sink->mutex held
     ++state.samples;
+    if (state.deadline) participant->deadlines.note_sample(*state.deadline);
     callback(sample, sample_info);
   }
 
@@ -534,9 +550,6 @@ struct ReaderCore::Impl : public fdds::DataReaderListener {
   }
   void on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus& s) override {
     state.set(s.current_count);
-  }
-  void on_requested_deadline_missed(fdds::DataReader*, const fdds::RequestedDeadlineMissedStatus& s) override {
-    state.deadline_misses = static_cast<std::uint64_t>(s.total_count);
   }
   void on_sample_lost(fdds::DataReader*, const fdds::SampleLostStatus& s) override {
     state.lost = static_cast<std::uint64_t>(s.total_count);
@@ -564,14 +577,14 @@ ReaderCore::ReaderCore(Participant& participant, std::string_view topic_key, con
     throw std::runtime_error("topic '" + r.dds_name + "': data_reader profile '" + r.profile + "' not found in '" +
                              r.participant->qos_file + "'");
   }
-  qos.deadline().period = deadline_of(*r.info);
-  r.local_qos = summary(qos.reliability().kind, qos.durability().kind, qos.deadline().period, qos.history().depth);
+  r.local_qos = summary(qos.reliability().kind, qos.durability().kind, deadline_of(*r.info), qos.history().depth, true);
   fdds::Topic* topic = r.participant->topic_for(r.dds_name, type);
   r.reader = r.participant->subscriber->create_datareader(topic, qos, &r, fdds::StatusMask::all());
   if (r.reader == nullptr) {
     r.type_support->deleteData(r.buffer);
     throw std::runtime_error("cannot create DataReader on topic '" + r.dds_name + "' with profile '" + r.profile + "'");
   }
+  watch_deadline(*r.participant, *r.info, r.state);
   if (qos.durability().kind == fdds::VOLATILE_DURABILITY_QOS) {
     r.sink->deliver = [&r](const void* sample, const SampleInfo& info) { r.accept(sample, info); };
     r.own_prefix = r.reader->guid().guidPrefix;
@@ -586,6 +599,7 @@ ReaderCore::~ReaderCore() {
       m.sinks.erase(std::remove(m.sinks.begin(), m.sinks.end(), impl_->sink), m.sinks.end());
     });
   }
+  unwatch_deadline(*impl_->participant, impl_->state);
   impl_->reader->set_listener(nullptr);
   {
     std::lock_guard<std::mutex> lock(impl_->sink->mutex);  // a running callback finishes first
