@@ -20,7 +20,8 @@ std::string default_qos_file();
 int default_domain_id();
 
 /// The effective QoS of a topic's writer and reader (profile from the XML file plus the rate-derived
-/// deadline), e.g. "{reliability: BEST_EFFORT, durability: VOLATILE, deadline: 20 ms, history: KEEP_LAST 1}".
+/// deadline), e.g. "{reliability: BEST_EFFORT, durability: VOLATILE, deadline: 20 ms (runtime),
+/// history: KEEP_LAST 1}" ("(runtime)": monitored by the runtime's DeadlineMonitor, not a DDS QoS).
 /// @throws std::runtime_error if the file or the profile cannot be loaded.
 struct TopicInfo;
 std::string describe_topic_qos(const TopicInfo& topic, const std::string& qos_file = {});
