@@ -4,7 +4,8 @@
 #   type:             IDL type (idl/mavstack/msg/*.idl)
 #   qos:              data_writer / data_reader profile in deploy/qos/mavstack_profiles.xml
 #   rate_hz:          nominal publication rate (0: event-driven, no deadline)
-#   deadline_periods: the QoS deadline is this many nominal periods (omitted: no deadline)
+#   deadline_periods: the deadline is this many nominal periods (omitted: none); the runtime counts misses
+#                     itself (DeadlineMonitor), it is not set as DDS QoS
 #   from, to:         who writes and who reads it (documentation, shown by `mav topics`)
 topics:
   imu:

@@ -16,7 +16,7 @@ struct TopicInfo {
   std::string type;         // e.g. "mavstack::msg::ImuSample"
   std::string qos_profile;  // data_writer / data_reader profile name in the XML profiles file
   double rate_hz{0.0};      // nominal rate; 0 for event-driven topics
-  double deadline_periods{0.0};  // QoS deadline in nominal periods; 0: none
+  double deadline_periods{0.0};  // deadline (monitored by the runtime) in nominal periods; 0: none
   std::string from;
   std::string to;
 
