@@ -66,6 +66,10 @@ std::string duration_text(const frtps::Duration_t& d) {
   s << d.to_ns() / 1e6 << " ms";
   return s.str();
 }
+frtps::Duration_t deadline_of(const TopicInfo& info) {
+  const double s = info.deadline_s();
+  return s > 0.0 ? frtps::Duration_t(s) : frtps::c_TimeInfinite;
+}
 // `monitored`: the deadline the runtime monitors (DeadlineMonitor) rather than a DDS QoS.
 std::string summary(fdds::ReliabilityQosPolicyKind r, fdds::DurabilityQosPolicyKind d, const frtps::Duration_t& dl,
                     int depth, bool monitored = false) {
@@ -302,9 +306,7 @@ std::string describe_topic_qos(const TopicInfo& topic, const std::string& qos_fi
       frtps::xmlparser::XMLP_ret::XML_OK) {
     throw std::runtime_error("data_writer profile '" + topic.qos_profile + "' not found in '" + file + "'");
   }
-  const frtps::Duration_t deadline =
-      topic.deadline_s() > 0.0 ? frtps::Duration_t(topic.deadline_s()) : frtps::c_TimeInfinite;
-  return summary(attributes.qos.m_reliability.kind, attributes.qos.m_durability.kind, deadline,
+  return summary(attributes.qos.m_reliability.kind, attributes.qos.m_durability.kind, deadline_of(topic),
                  attributes.topic.historyQos.depth, true);
 }
 
@@ -364,7 +366,7 @@ struct MatchState {
   mutable std::condition_variable cv;
   int matched{0};
   std::atomic<std::uint64_t> samples{0}, lost{0}, incompatible{0};
-  std::unique_ptr<DeadlineWatch> deadline;  // null: the topic has none
+  DeadlineRegistration deadline;  // empty: the topic has none
 
   void set(int count) {
     {
@@ -382,7 +384,7 @@ struct MatchState {
     return cv.wait_for(lock, std::chrono::duration<double>(timeout_s), [&] { return matched >= count; });
   }
   EndpointCounters counters() const {
-    return EndpointCounters{samples.load(), deadline ? deadline->misses.load() : 0u, lost.load(), incompatible.load()};
+    return EndpointCounters{samples.load(), deadline.misses(), lost.load(), incompatible.load()};
   }
 };
 
@@ -394,20 +396,10 @@ const TopicInfo& checked_topic(std::string_view key, const msg::TypeEntry& type)
   return info;
 }
 
-frtps::Duration_t deadline_of(const TopicInfo& info) {
-  const double s = info.deadline_s();
-  return s > 0.0 ? frtps::Duration_t(s) : frtps::c_TimeInfinite;
-}
-
 // The topic's deadline is monitored by the participant's DeadlineMonitor, not set as DDS QoS: Fast DDS
 // restarts its deadline timer on the event thread for every sample (deadline_monitor.hpp).
 void watch_deadline(Participant::Impl& p, const TopicInfo& info, MatchState& state) {
-  if (info.deadline_s() <= 0.0) return;
-  state.deadline = std::make_unique<DeadlineWatch>(static_cast<std::int64_t>(std::llround(info.deadline_s() * 1e9)));
-  p.deadlines.add(state.deadline.get());
-}
-void unwatch_deadline(Participant::Impl& p, MatchState& state) {
-  if (state.deadline) p.deadlines.remove(state.deadline.get());
+  if (info.deadline_s() > 0.0) state.deadline.watch(p.deadlines, std::llround(info.deadline_s() * 1e9));
 }
 }  // namespace
 
@@ -474,7 +466,6 @@ WriterCore::~WriterCore() {
       m.writers.erase(std::remove(m.writers.begin(), m.writers.end(), guid), m.writers.end());
     });
   }
-  unwatch_deadline(*impl_->participant, impl_->state);
   impl_->writer->set_listener(nullptr);
   impl_->participant->publisher->delete_datawriter(impl_->writer);
 }
@@ -483,7 +474,7 @@ bool WriterCore::write(const void* sample) {
   Impl& w = *impl_;
   frtps::rtps::Time_t stamp;
   frtps::rtps::Time_t::now(stamp);  // the DDS clock, as for samples of other processes
-  if (w.state.deadline) w.participant->deadlines.note_sample(*w.state.deadline);
+  w.state.deadline.note_sample();
   ThreadDelivery& td = t_delivery;
   // Queued before the local delivery, so that the deferred writes go out in publish order.
   if (td.depth > 0) td.deferred.push_back({&w, w.type->copy_sample(sample), stamp});
@@ -533,7 +524,7 @@ struct ReaderCore::Impl : public fdds::DataReaderListener {
 
   void accept(const void* sample, const SampleInfo& sample_info) {  // sink->mutex held
     ++state.samples;
-    if (state.deadline) participant->deadlines.note_sample(*state.deadline);
+    state.deadline.note_sample();
     callback(sample, sample_info);
   }
 
@@ -599,7 +590,6 @@ ReaderCore::~ReaderCore() {
       m.sinks.erase(std::remove(m.sinks.begin(), m.sinks.end(), impl_->sink), m.sinks.end());
     });
   }
-  unwatch_deadline(*impl_->participant, impl_->state);
   impl_->reader->set_listener(nullptr);
   {
     std::lock_guard<std::mutex> lock(impl_->sink->mutex);  // a running callback finishes first

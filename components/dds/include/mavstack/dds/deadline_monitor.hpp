@@ -14,6 +14,7 @@
 #include <condition_variable>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -64,5 +65,31 @@ class DeadlineMonitor {
   bool stop_{false};
   bool poked_{false};
   std::thread thread_;
+};
+
+/// An endpoint's deadline, watched by its participant's monitor for as long as this object lives; empty
+/// (no deadline) until watch() is called. The monitor must outlive it.
+class DeadlineRegistration {
+ public:
+  DeadlineRegistration() = default;
+  DeadlineRegistration(const DeadlineRegistration&) = delete;
+  DeadlineRegistration& operator=(const DeadlineRegistration&) = delete;
+  ~DeadlineRegistration() {
+    if (watch_) monitor_->remove(watch_.get());
+  }
+
+  void watch(DeadlineMonitor& monitor, std::int64_t period_ns) {
+    monitor_ = &monitor;
+    watch_ = std::make_unique<DeadlineWatch>(period_ns);
+    monitor.add(watch_.get());
+  }
+  void note_sample() {
+    if (watch_) monitor_->note_sample(*watch_);
+  }
+  std::uint64_t misses() const { return watch_ ? watch_->misses.load() : 0u; }
+
+ private:
+  DeadlineMonitor* monitor_{nullptr};
+  std::unique_ptr<DeadlineWatch> watch_;
 };
 }  // namespace mavstack::dds
