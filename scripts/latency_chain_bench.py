@@ -1,15 +1,18 @@
 #!/usr/bin/env python3
 """The closed loop's latency per hop and end to end against bare Fast DDS hops, measured in one run.
 
-latency_chain_bench.py [--bin DIR] [--scenario FILE] [--out DIR]
+latency_chain_bench.py [--bin DIR] [--scenario FILE] [--out DIR] [--repeat N]
 
-In this order, on this machine: a bare Fast DDS hop (hop_latency_bench), then the serial-chain scenario
-(deploy/scenarios/latency_serial.yaml: plant IMU -> estimator -> controller -> rate loop -> allocator
--> plant at 1 kHz on the wall clock) in each deployment, recorded, then each once more without the
-recorder (an observer that costs the chain a UDP send per sample); then the bare hop again. Per hop and
-end to end (p50/p99/max) from `mav report --json`, the loop back into the plant from the plant's own
-measurement (its log line), and the stack's CPU per simulated second from `mav fly`. Prints a Markdown
-report for docs/BENCHMARKS.md. Nothing here is asserted: it is a benchmark, run on an idle machine.
+In this order, on this machine: a bare Fast DDS hop (hop_latency_bench) and a bare Fast DDS ring of five
+processes shaped like the chain (hop_latency_bench --chain 5), once with normal scheduling and once pinned
+and prioritized as deploy/deployments/sim_multi_process_rt.yaml places the chain's processes; then the
+serial-chain scenario (deploy/scenarios/latency_serial.yaml: plant IMU -> estimator -> controller -> rate
+loop -> allocator -> plant at 1 kHz on the wall clock) in each deployment, recorded, then each once more
+without the recorder (an observer that costs the chain a UDP send per sample); then the bare hop and the
+rings again. Per hop and end to end (p50/p99/max) from `mav report --json`, the loop back into the plant
+from the plant's own measurement (its log line), and the stack's CPU per simulated second from `mav fly`.
+Prints a Markdown report for docs/BENCHMARKS.md. Nothing here is asserted: it is a benchmark, run on an
+idle machine.
 """
 import argparse
 import json
@@ -18,9 +21,58 @@ import re
 import subprocess
 import sys
 
+import yaml
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DEPLOYMENTS = ["sim_multi_process", "sim_multi_process_rt", "sim_composed"]
 CHAIN_HOPS = 4  # imu -> vehicle_state -> rate_thrust_command -> angular_accel_thrust -> rotor_command
+# The ring's stages in the chain's order: the process file each deployment entry names -> stage.
+RING_STAGES = {"plant": 0, "estimator": 1, "position_controller": 2, "rate_controller": 3, "allocator": 4}
+# Which ring each multi-process deployment is compared with (composed has no hop to compare).
+RING_OF = {"sim_multi_process": "normal", "sim_multi_process_rt": "rt"}
+
+
+def ring_placement(deployment):
+    """(cpus per stage, priority) of the chain's processes in a deployment file, for hop_latency_bench --chain."""
+    with open(os.path.join(ROOT, "deploy/deployments", deployment + ".yaml")) as f:
+        entries = yaml.safe_load(f)["processes"]
+    cpus, priorities = [None] * len(RING_STAGES), set()
+    for e in entries:
+        stem = os.path.splitext(os.path.basename(e["file"]))[0]
+        stage = next((i for k, i in RING_STAGES.items() if stem == k or stem.startswith(k + "_")), None)
+        if stage is None:
+            continue
+        if len(e.get("cpus", [])) != 1:
+            raise RuntimeError(f"{deployment}: {stem} is not pinned to one CPU")
+        cpus[stage] = e["cpus"][0]
+        priorities.add(e.get("realtime_priority", 0))
+    if None in cpus or len(priorities) != 1:
+        raise RuntimeError(f"{deployment}: the chain's five processes need one CPU each and one priority")
+    return cpus, priorities.pop()
+
+
+def bare_ring(bench, domain, placement=None):
+    """The bare ring's latency up to stage 4 (like end to end) and back to stage 0 (like the loop)."""
+    cmd = [bench, "--chain", "5", "--count", "3000", "--domain-base", str(domain)]
+    if placement:
+        cmd += ["--cpus", ",".join(map(str, placement[0])), "--priority", str(placement[1])]
+    out = subprocess.run(cmd, capture_output=True, text=True, timeout=300, check=True).stdout
+    rows = {}
+    for line in out.splitlines():
+        cells = [c.strip() for c in line.strip("|").split("|")]
+        if len(cells) >= 8 and cells[0] in ("relay", "ring"):
+            rows[cells[1]] = {"p50": float(cells[4]), "p99": float(cells[6]), "max": float(cells[7])}
+    if "4" not in rows or "0 (back)" not in rows:
+        raise RuntimeError("no ring rows in hop_latency_bench --chain output:\n" + out)
+    return {"e2e": rows["4"], "loop": rows["0 (back)"]}
+
+
+def rings(bench, domain):
+    return {"normal": bare_ring(bench, domain), "rt": bare_ring(bench, domain + 1, ring_placement("sim_multi_process_rt"))}
+
+
+def mean_ring(a, b):
+    return {k: {q: (a[k][q] + b[k][q]) / 2 for q in ("p50", "p99", "max")} for k in a}
 
 
 def bare_hop(bench, domain_base):
@@ -58,27 +110,35 @@ def fly(mav, scenario, deployment, domain, out_dir, record):
 
 
 def measure(mav, bench, scenario, out_dir):
-    """One repetition: bare hop, every deployment recorded then unrecorded, bare hop again."""
-    before = bare_hop(bench, 210)
+    """One repetition: bare hop and rings, every deployment recorded then unrecorded, bare hop and rings again."""
+    before, rings_before = bare_hop(bench, 210), rings(bench, 220)
     flights = {d: fly(mav, scenario, d, 200 + i, out_dir, True) for i, d in enumerate(DEPLOYMENTS)}
     unrecorded = {d: fly(mav, scenario, d, 200 + i, out_dir, False) for i, d in enumerate(DEPLOYMENTS)}
-    after = bare_hop(bench, 214)
+    after, rings_after = bare_hop(bench, 214), rings(bench, 222)
     bare = {k: (before[k] + after[k]) / 2 for k in ("p50", "p99", "max")}
-    return before, after, bare, flights, unrecorded
+    ring = {name: mean_ring(rings_before[name], rings_after[name]) for name in rings_before}
+    return before, after, bare, flights, unrecorded, ring
 
 
-def ratios(bare, flights, unrecorded, d):
-    """(end to end / 4 bare hops, loop / 5 bare hops, unrecorded loop / 5 bare hops), each (p50, p99)."""
+def ratios(bare, flights, unrecorded, ring, d):
+    """Each (p50, p99) or None: against the bare ring shaped and scheduled like the deployment (end to end,
+    loop, unrecorded loop), then against n isolated bare hops (the same three)."""
     e2e = flights[d]["hops"].get("end_to_end")
-    out = [(e2e["p50"] / (CHAIN_HOPS * bare["p50"]), e2e["p99"] / (CHAIN_HOPS * bare["p99"])) if e2e else None]
-    for run in (flights[d], unrecorded[d]):
-        loop = run["loop"]
-        out.append((loop["p50"] / ((CHAIN_HOPS + 1) * bare["p50"]), loop["p99"] / ((CHAIN_HOPS + 1) * bare["p99"]))
-                   if loop else None)
+    loops = [flights[d]["loop"], unrecorded[d]["loop"]]
+    r = ring.get(RING_OF.get(d))
+    div = lambda a, b: (a["p50"] / b["p50"], a["p99"] / b["p99"]) if a and b else None
+    hops = lambda n: {"p50": n * bare["p50"], "p99": n * bare["p99"]}
+    out = [div(e2e, r and r["e2e"])] + [div(loop, r and r["loop"]) for loop in loops]
+    out += [div(e2e, hops(CHAIN_HOPS))] + [div(loop, hops(CHAIN_HOPS + 1)) for loop in loops]
     return out
 
 
-def print_table(before, after, bare, flights, unrecorded):
+RATIO_LABELS = ["end to end / bare ring to stage 4", "loop / bare ring", "without the recorder: loop / bare ring",
+                "end to end / 4 isolated bare hops", "loop / 5 isolated bare hops",
+                "without the recorder: loop / 5 isolated bare hops"]
+
+
+def print_table(before, after, bare, flights, unrecorded, ring):
     fmt = lambda h: f"{h['p50']:.1f} / {h['p99']:.1f} / {h['max']:.0f}"
     rt = lambda r: f"{r[0]:.2f}x ; {r[1]:.2f}x" if r else "-"
     names = list(flights)
@@ -92,10 +152,12 @@ def print_table(before, after, bare, flights, unrecorded):
           " | ".join(fmt(unrecorded[d]["loop"]) if unrecorded[d]["loop"] else "-" for d in names) + " |")
     print(f"| bare Fast DDS hop (before {before['p50']:.1f} / {before['p99']:.1f}, after {after['p50']:.1f} / "
           f"{after['p99']:.1f}; mean) | {bare['p50']:.1f} / {bare['p99']:.1f} | |")
-    r = {d: ratios(bare, flights, unrecorded, d) for d in names}
-    print("| end to end / 4 bare hops (p50 ; p99) | " + " | ".join(rt(r[d][0]) for d in names) + " |")
-    print("| loop / 5 bare hops (p50 ; p99) | " + " | ".join(rt(r[d][1]) for d in names) + " |")
-    print("| without the recorder: loop / 5 bare hops (p50 ; p99) | " + " | ".join(rt(r[d][2]) for d in names) + " |")
+    for part, label in (("e2e", "to stage 4"), ("loop", "back to stage 0")):
+        print(f"| bare ring {label}, shaped and scheduled like the deployment (mean of before and after) | " +
+              " | ".join(fmt(ring[RING_OF[d]][part]) if d in RING_OF else "-" for d in names) + " |")
+    r = {d: ratios(bare, flights, unrecorded, ring, d) for d in names}
+    for i, label in enumerate(RATIO_LABELS):
+        print(f"| {label} (p50 ; p99) | " + " | ".join(rt(r[d][i]) for d in names) + " |")
     print("| stack CPU per simulated second, recorded / not (ms) | " + " | ".join(
         f"{flights[d]['cpu_ms']:.0f} / {unrecorded[d]['cpu_ms']:.0f}" for d in names) + " |")
     print("| SCHED_FIFO in effect | " + " | ".join("yes" if flights[d]["fifo"] else "no" for d in names) + " |")
@@ -118,7 +180,7 @@ def main():
         print(f"### Repetition {k + 1} of {args.repeat}\n")
         all_ratios.append(print_table(*measure(mav, bench, args.scenario, args.out)))
     median = lambda v: sorted(v)[len(v) // 2]
-    labels = ["end to end / 4 bare hops", "loop / 5 bare hops", "without the recorder: loop / 5 bare hops"]
+    labels = RATIO_LABELS
     print(f"### Median over {args.repeat} repetitions (p50 ; p99)\n")
     print("| ratio | " + " | ".join(DEPLOYMENTS) + " |")
     print("|---|" + "---|" * len(DEPLOYMENTS))
@@ -127,7 +189,8 @@ def main():
         for d in DEPLOYMENTS:
             values = [r[d][i] for r in all_ratios if r[d][i]]
             cells.append(f"{median([v[0] for v in values]):.2f}x ; {median([v[1] for v in values]):.2f}x"
-                         f" (p50 {min(v[0] for v in values):.2f}-{max(v[0] for v in values):.2f})" if values else "-")
+                         f" (p50 {min(v[0] for v in values):.2f}-{max(v[0] for v in values):.2f},"
+                         f" p99 {min(v[1] for v in values):.2f}-{max(v[1] for v in values):.2f})" if values else "-")
         print(f"| {label} | " + " | ".join(cells) + " |")
     return 0
 

@@ -1,5 +1,6 @@
 // The reference side of hop_latency_bench: the publisher and subscriber as the Fast DDS examples write them,
-// with the same XML file, profiles and type as the runtime, so the two differ only by our layer. No DDS
+// with the same XML file, profiles and type as the runtime, so the two differ only by our layer; and the
+// relays of its bare ring (--chain), each forwarding every sample unchanged. No DDS
 // deadline on either side: the runtime monitors its topics' deadlines itself (DeadlineMonitor), which is
 // part of the layer measured.
 #include <fastdds/dds/domain/DomainParticipant.hpp>
@@ -68,12 +69,38 @@ struct ReaderListener : public fdds::DataReaderListener {
   }
 };
 
-// Participant and topic; no participant listener: one with StatusMask::all() would swallow on_data_available.
+struct RelayListener : public fdds::DataReaderListener {
+  explicit RelayListener(HopRecorder& r) : recorder(r) {}
+  HopRecorder& recorder;
+  fdds::DataWriter* writer{nullptr};  // set before the reader exists
+  MatchWait match;
+  msg::ImuSample sample;
+
+  // Forwards first, records after: the recording is not on the ring's path.
+  void on_data_available(fdds::DataReader* reader) override {
+    fdds::SampleInfo info;
+    while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
+      const std::uint64_t now = clock::now_ns();
+      if (!info.valid_data) continue;
+      writer->write(&sample);
+      recorder.on_sample(now, sample.header());
+    }
+  }
+  void on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus& s) override {
+    match.set(s.current_count);
+  }
+};
+
+// Participant with the ImuSample type; no participant listener: one with StatusMask::all() would swallow
+// on_data_available.
 struct BareParticipant {
   fdds::DomainParticipant* participant{nullptr};
-  fdds::Topic* topic{nullptr};
+  fdds::Publisher* publisher{nullptr};
+  fdds::Subscriber* subscriber{nullptr};
+  std::string type_name;
+  const HopConfig& config;
 
-  explicit BareParticipant(const HopConfig& c) {
+  explicit BareParticipant(const HopConfig& c) : config(c) {
     auto* factory = fdds::DomainParticipantFactory::get_instance();
     if (factory->load_XML_profiles_file(c.qos_file) != ReturnCode_t::RETCODE_OK) {
       throw std::runtime_error("bare: cannot load '" + c.qos_file + "'");
@@ -86,15 +113,41 @@ struct BareParticipant {
       release();
       throw std::runtime_error("bare: cannot register ImuSample");
     }
-    topic = participant->create_topic(c.topic_name, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
-    if (topic == nullptr) {
-      release();
-      throw std::runtime_error("bare: cannot create topic '" + c.topic_name + "'");
-    }
+    type_name = type.get_type_name();
   }
   ~BareParticipant() { release(); }
   BareParticipant(const BareParticipant&) = delete;
   BareParticipant& operator=(const BareParticipant&) = delete;
+
+  fdds::Topic* topic(const std::string& name) {
+    fdds::Topic* t = participant->create_topic(name, type_name, fdds::TOPIC_QOS_DEFAULT);
+    if (t == nullptr) throw std::runtime_error("bare: cannot create topic '" + name + "'");
+    return t;
+  }
+  fdds::DataWriter* writer(const std::string& topic_name, fdds::DataWriterListener* listener) {
+    if (publisher == nullptr) publisher = participant->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+    if (publisher == nullptr) throw std::runtime_error("bare: cannot create publisher");
+    fdds::DataWriterQos qos;
+    if (publisher->get_datawriter_qos_from_profile(config.qos_profile, qos) != ReturnCode_t::RETCODE_OK) {
+      throw std::runtime_error("bare: no data_writer profile '" + config.qos_profile + "'");
+    }
+    fdds::DataWriter* w =
+        publisher->create_datawriter(topic(topic_name), qos, listener, fdds::StatusMask::publication_matched());
+    if (w == nullptr) throw std::runtime_error("bare: cannot create DataWriter on '" + topic_name + "'");
+    return w;
+  }
+  fdds::DataReader* reader(const std::string& topic_name, fdds::DataReaderListener* listener) {
+    if (subscriber == nullptr) subscriber = participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+    if (subscriber == nullptr) throw std::runtime_error("bare: cannot create subscriber");
+    fdds::DataReaderQos qos;
+    if (subscriber->get_datareader_qos_from_profile(config.qos_profile, qos) != ReturnCode_t::RETCODE_OK) {
+      throw std::runtime_error("bare: no data_reader profile '" + config.qos_profile + "'");
+    }
+    fdds::DataReader* r = subscriber->create_datareader(
+        topic(topic_name), qos, listener, fdds::StatusMask::data_available() << fdds::StatusMask::subscription_matched());
+    if (r == nullptr) throw std::runtime_error("bare: cannot create DataReader on '" + topic_name + "'");
+    return r;
+  }
 
   void release() {
     if (participant == nullptr) return;
@@ -107,16 +160,8 @@ struct BareParticipant {
 
 bool run_bare_publisher(const HopConfig& c, const PeerReady& peer_ready) {
   BareParticipant p(c);
-  fdds::Publisher* publisher = p.participant->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
-  if (publisher == nullptr) throw std::runtime_error("bare: cannot create publisher");
-  fdds::DataWriterQos qos;
-  if (publisher->get_datawriter_qos_from_profile(c.qos_profile, qos) != ReturnCode_t::RETCODE_OK) {
-    throw std::runtime_error("bare: no data_writer profile '" + c.qos_profile + "'");
-  }
   WriterListener listener;
-  fdds::DataWriter* writer =
-      publisher->create_datawriter(p.topic, qos, &listener, fdds::StatusMask::publication_matched());
-  if (writer == nullptr) throw std::runtime_error("bare: cannot create DataWriter");
+  fdds::DataWriter* writer = p.writer(c.topic_name, &listener);
   const bool ok = listener.match.wait(1, c.match_timeout_s) && peer_ready();
   if (ok) publish_loop(c, [&](msg::ImuSample& s) { writer->write(&s); });
   writer->set_listener(nullptr);
@@ -126,22 +171,51 @@ bool run_bare_publisher(const HopConfig& c, const PeerReady& peer_ready) {
 
 bool run_bare_subscriber(const HopConfig& c, HopRecorder& recorder, const std::function<void()>& ready) {
   BareParticipant p(c);
-  fdds::Subscriber* subscriber = p.participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
-  if (subscriber == nullptr) throw std::runtime_error("bare: cannot create subscriber");
-  fdds::DataReaderQos qos;
-  if (subscriber->get_datareader_qos_from_profile(c.qos_profile, qos) != ReturnCode_t::RETCODE_OK) {
-    throw std::runtime_error("bare: no data_reader profile '" + c.qos_profile + "'");
-  }
   ReaderListener listener(recorder);
-  fdds::DataReader* reader = subscriber->create_datareader(
-      p.topic, qos, &listener, fdds::StatusMask::data_available() << fdds::StatusMask::subscription_matched());
-  if (reader == nullptr) throw std::runtime_error("bare: cannot create DataReader");
+  fdds::DataReader* reader = p.reader(c.topic_name, &listener);
   const bool ok = listener.match.wait(1, c.match_timeout_s);
   if (ok) {
     ready();
     recorder.wait_done(receive_timeout_s(c), kIdleTimeoutS);
   }
   reader->set_listener(nullptr);
+  p.release();
+  return ok;
+}
+
+bool run_bare_ring_source(const HopConfig& c, const std::string& out_topic, const std::string& in_topic,
+                          HopRecorder& recorder, const PeerReady& peers_ready) {
+  BareParticipant p(c);
+  WriterListener writer_listener;
+  ReaderListener reader_listener(recorder);
+  fdds::DataWriter* writer = p.writer(out_topic, &writer_listener);
+  fdds::DataReader* reader = p.reader(in_topic, &reader_listener);
+  const bool ok = writer_listener.match.wait(1, c.match_timeout_s) && reader_listener.match.wait(1, c.match_timeout_s) &&
+                  peers_ready();
+  if (ok) {
+    publish_loop(c, [&](msg::ImuSample& s) { writer->write(&s); });
+    recorder.wait_done(kIdleTimeoutS, kIdleTimeoutS);  // the last samples are still on their way round
+  }
+  reader->set_listener(nullptr);
+  writer->set_listener(nullptr);
+  p.release();
+  return ok;
+}
+
+bool run_bare_relay(const HopConfig& c, const std::string& in_topic, const std::string& out_topic,
+                    HopRecorder& recorder, const std::function<void()>& ready) {
+  BareParticipant p(c);
+  WriterListener writer_listener;
+  RelayListener relay(recorder);
+  relay.writer = p.writer(out_topic, &writer_listener);
+  fdds::DataReader* reader = p.reader(in_topic, &relay);
+  const bool ok = writer_listener.match.wait(1, c.match_timeout_s) && relay.match.wait(1, c.match_timeout_s);
+  if (ok) {
+    ready();
+    recorder.wait_done(receive_timeout_s(c), kIdleTimeoutS);
+  }
+  reader->set_listener(nullptr);
+  relay.writer->set_listener(nullptr);
   p.release();
   return ok;
 }

@@ -118,4 +118,12 @@ class HopRecorder {
 bool run_bare_publisher(const HopConfig& c, const PeerReady& peer_ready);
 /// Calls `ready` once its reader matched, then records until done; false if it never matched.
 bool run_bare_subscriber(const HopConfig& c, HopRecorder& recorder, const std::function<void()>& ready);
+/// A ring's first stage: publishes on `out_topic` and records each sample's return on `in_topic` (the
+/// whole ring). False if its endpoints did not match or the relays never got ready.
+bool run_bare_ring_source(const HopConfig& c, const std::string& out_topic, const std::string& in_topic,
+                          HopRecorder& recorder, const PeerReady& peers_ready);
+/// A ring's later stage: writes every sample of `in_topic` unchanged on `out_topic`, recording the latency
+/// from the source up to it. Calls `ready` once both endpoints matched.
+bool run_bare_relay(const HopConfig& c, const std::string& in_topic, const std::string& out_topic,
+                    HopRecorder& recorder, const std::function<void()>& ready);
 }  // namespace mavstack::bench

@@ -14,6 +14,7 @@
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -24,6 +25,7 @@
 #include "mavstack/dds/endpoint.hpp"
 #include "mavstack/dds/participant.hpp"
 #include "mavstack/dds/topic_catalog.hpp"
+#include "mavstack/runtime/process.hpp"
 
 namespace mavstack::bench {
 namespace {
@@ -42,12 +44,18 @@ struct Options {
   std::string data_sharing{"auto"};  // auto: as in the XML file; off: a copy with data sharing off
   std::string qos_file;              // sub only: the file the parent chose
   int report_fd{-1};                 // sub only
+  int chain{0};                      // >= 2: a bare ring of this many processes instead of the one-hop runs
+  std::vector<int> cpus;             // chain: the CPU of each stage (empty: any)
+  int priority{0};                   // chain: SCHED_FIFO priority of every stage (0: normal scheduling)
+  int index{0};                      // relay only: its stage, 1..chain-1
 };
 
 [[noreturn]] void usage(const std::string& why) {
   std::cerr << "hop_latency_bench: " << why << "\n"
             << "usage: hop_latency_bench [--count N=5000] [--rounds R=2] [--warmup W=200] [--domain-base D=150]\n"
-            << "                         [--data-sharing auto|off]\n";
+            << "                         [--data-sharing auto|off]\n"
+            << "       hop_latency_bench --chain N [--cpus C0,C1,...] [--priority P] [--count N] [--warmup W]\n"
+            << "                         [--domain-base D]   a bare Fast DDS ring of N processes\n";
   std::exit(2);
 }
 
@@ -73,7 +81,27 @@ Options parse(int argc, char** argv) {
     else if (a == "--data-sharing") o.data_sharing = v;
     else if (a == "--qos-file") o.qos_file = v;
     else if (a == "--report-fd") o.report_fd = number();
-    else usage("unknown option " + a);
+    else if (a == "--chain") o.chain = number();
+    else if (a == "--priority") o.priority = number();
+    else if (a == "--index") o.index = number();
+    else if (a == "--cpus") {
+      std::stringstream in(v);
+      for (std::string item; std::getline(in, item, ',');) {
+        char* end = nullptr;
+        const long cpu = std::strtol(item.c_str(), &end, 10);
+        if (item.empty() || *end != '\0' || cpu < 0 || cpu > 1023) usage("bad CPU in --cpus: " + v);
+        o.cpus.push_back(static_cast<int>(cpu));
+      }
+    } else usage("unknown option " + a);
+  }
+  if (o.chain != 0) {
+    if (o.chain < 2 || o.chain > 16) usage("--chain is 2..16 stages");
+    if (!o.cpus.empty() && static_cast<int>(o.cpus.size()) != o.chain) usage("--cpus needs one CPU per stage");
+    if (o.priority > 99) usage("--priority is 0..99");
+    if (o.role == "relay" && (o.index < 1 || o.index >= o.chain || o.domain < 0 || o.report_fd < 0)) {
+      usage("--role relay needs --index 1..chain-1, --domain and --report-fd");
+    }
+    if (o.role == "relay" || o.role == "parent") return o;
   }
   if (o.count < 1 || o.rounds < 1) usage("--count and --rounds must be >= 1");
   if (o.data_sharing != "auto" && o.data_sharing != "off") usage("--data-sharing is auto or off");
@@ -155,6 +183,24 @@ int subscriber_main(const Options& o) {
   return 0;
 }
 
+// The ring's topics: stage i writes ring_topic(i), stage i+1 (mod n) reads it; all on the 'imu' profile.
+std::string ring_topic(const HopConfig& c, int i) { return c.topic_name + "_ring" + std::to_string(i); }
+
+int relay_main(const Options& o) {
+  HopConfig c = config_for(o, o.qos_file);
+  c.domain_id = o.domain;
+  runtime::apply_scheduling("relay " + std::to_string(o.index), o.cpus.empty() ? std::vector<int>{} : std::vector<int>{o.cpus[o.index]},
+                            o.priority);
+  HopRecorder recorder(c);
+  const auto ready = [&] { write_all(o.report_fd, "ready\n"); };
+  if (!run_bare_relay(c, ring_topic(c, o.index - 1), ring_topic(c, o.index), recorder, ready)) {
+    std::cerr << "hop_latency_bench relay " << o.index << ": not matched within " << c.match_timeout_s << " s\n";
+    return 1;
+  }
+  write_all(o.report_fd, recorder.result_line());
+  return 0;
+}
+
 // ---- parent ------------------------------------------------------------------------------------------
 
 class LineReader {
@@ -218,22 +264,14 @@ int reap(pid_t pid, double timeout_s) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-RunResult run_one(const Options& o, const HopConfig& base, const std::string& impl, int round, int domain) {
-  RunResult r;
-  r.impl = impl;
-  r.round = round;
-  r.domain = domain;
-  HopConfig c = base;
-  c.domain_id = domain;
-
+// Forks and execs this program with `args` and --report-fd; *read_fd gets the pipe's read end.
+pid_t spawn_self(std::vector<std::string> args, int* read_fd) {
   int fds[2];
   if (::pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error(std::string("pipe2: ") + std::strerror(errno));
+  args.insert(args.begin(), "hop_latency_bench");
+  args.push_back("--report-fd");
+  args.push_back(std::to_string(fds[1]));
   // Built before fork: the child only calls async-signal-safe functions before exec.
-  std::vector<std::string> args = {"hop_latency_bench", "--role",     "sub",
-                                   "--impl",            impl,         "--domain",
-                                   std::to_string(domain), "--count", std::to_string(o.count),
-                                   "--warmup",          std::to_string(o.warmup), "--qos-file",
-                                   c.qos_file,          "--report-fd", std::to_string(fds[1])};
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -246,7 +284,38 @@ RunResult run_one(const Options& o, const HopConfig& base, const std::string& im
     ::_exit(127);
   }
   ::close(fds[1]);
-  LineReader from_child(fds[0]);
+  *read_fd = fds[0];
+  return pid;
+}
+
+// Reads a child's "result ..." line into r (ok, received, count, latency_us) or sets r.error.
+void read_result(LineReader& from_child, const std::string& who, RunResult& r) {
+  std::string line;
+  if (from_child.read_line(line, kReportTimeoutS) && line.rfind("result ", 0) == 0) {
+    std::istringstream in(line.substr(7));
+    in >> r.received >> r.count;
+    r.latency_us.reserve(r.received);
+    for (std::uint64_t ns; in >> ns;) r.latency_us.push_back(static_cast<double>(ns) / 1000.0);
+    r.ok = r.latency_us.size() == r.received;
+    if (!r.ok) r.error = "malformed result line from " + who;
+  } else {
+    r.error = "no result from " + who;
+  }
+}
+
+RunResult run_one(const Options& o, const HopConfig& base, const std::string& impl, int round, int domain) {
+  RunResult r;
+  r.impl = impl;
+  r.round = round;
+  r.domain = domain;
+  HopConfig c = base;
+  c.domain_id = domain;
+
+  int read_fd = -1;
+  const pid_t pid = spawn_self({"--role", "sub", "--impl", impl, "--domain", std::to_string(domain), "--count",
+                                std::to_string(o.count), "--warmup", std::to_string(o.warmup), "--qos-file", c.qos_file},
+                               &read_fd);
+  LineReader from_child(read_fd);
 
   std::string line;
   const PeerReady peer_ready = [&] { return from_child.read_line(line, c.match_timeout_s) && line == "ready"; };
@@ -257,16 +326,7 @@ RunResult run_one(const Options& o, const HopConfig& base, const std::string& im
     r.error = e.what();
   }
   if (published) {
-    if (from_child.read_line(line, kReportTimeoutS) && line.rfind("result ", 0) == 0) {
-      std::istringstream in(line.substr(7));
-      in >> r.received >> r.count;
-      r.latency_us.reserve(r.received);
-      for (std::uint64_t ns; in >> ns;) r.latency_us.push_back(static_cast<double>(ns) / 1000.0);
-      r.ok = r.latency_us.size() == r.received;
-      if (!r.ok) r.error = "malformed result line";
-    } else {
-      r.error = "no result from the subscriber";
-    }
+    read_result(from_child, "the subscriber", r);
   } else if (r.error.empty()) {
     r.error = "no match within " + std::to_string(c.match_timeout_s) + " s";
   }
@@ -388,6 +448,86 @@ int parent_main(const Options& o) {
   }
   return status;
 }
+
+// A bare Fast DDS ring of o.chain processes at the topic's rate: this process publishes, stages 1..n-1
+// each forward every sample to the next, and the sample's return here is one ring latency: the sum of
+// n bare hops in sequence, pinned and prioritized as the stack's processes can be (--cpus, --priority).
+int chain_main(const Options& o) {
+  const std::string qos_file = dds::default_qos_file();
+  HopConfig c = config_for(o, qos_file);
+  c.domain_id = o.domain_base;
+  std::cout << "hop_latency_bench: bare ring of " << o.chain << " processes on '" << ring_topic(c, 0) << "'.., "
+            << c.rate_hz << " Hz, profile '" << c.qos_profile << "', CPUs "
+            << (o.cpus.empty() ? std::string("any") : runtime::cpu_list(o.cpus)) << ", "
+            << (o.priority > 0 ? "SCHED_FIFO " + std::to_string(o.priority) : std::string("normal scheduling")) << ", "
+            << o.count << " samples after " << o.warmup << " warm-up, domain " << c.domain_id << "\n\n";
+  std::vector<std::string> base_args = {"--role", "relay", "--chain", std::to_string(o.chain), "--priority",
+                                        std::to_string(o.priority), "--domain", std::to_string(c.domain_id),
+                                        "--count", std::to_string(o.count), "--warmup", std::to_string(o.warmup),
+                                        "--qos-file", qos_file};
+  if (!o.cpus.empty()) {
+    base_args.push_back("--cpus");
+    base_args.push_back(runtime::cpu_list(o.cpus));
+  }
+  // Children first: forked before this process changes its own scheduling, each sets its own.
+  std::vector<pid_t> pids;
+  std::vector<std::unique_ptr<LineReader>> from_relay;
+  for (int i = 1; i < o.chain; ++i) {
+    std::vector<std::string> args = base_args;
+    args.push_back("--index");
+    args.push_back(std::to_string(i));
+    int fd = -1;
+    pids.push_back(spawn_self(args, &fd));
+    from_relay.push_back(std::make_unique<LineReader>(fd));
+  }
+  runtime::apply_scheduling("ring source", o.cpus.empty() ? std::vector<int>{} : std::vector<int>{o.cpus[0]},
+                            o.priority);
+  HopRecorder recorder(c);
+  const PeerReady relays_ready = [&] {
+    std::string line;
+    for (auto& r : from_relay) {
+      if (!r->read_line(line, c.match_timeout_s) || line != "ready") return false;
+    }
+    return true;
+  };
+  std::vector<RunResult> stages(static_cast<std::size_t>(o.chain));
+  RunResult& ring = stages.back();  // stage n-1's slot holds the whole ring, as received back here
+  bool published = false;
+  try {
+    published = run_bare_ring_source(c, ring_topic(c, 0), ring_topic(c, o.chain - 1), recorder, relays_ready);
+  } catch (const std::exception& e) {
+    ring.error = e.what();
+  }
+  int status = 0;
+  for (int i = 1; i < o.chain; ++i) {
+    RunResult& r = stages[static_cast<std::size_t>(i - 1)];
+    if (published) read_result(*from_relay[static_cast<std::size_t>(i - 1)], "relay " + std::to_string(i), r);
+    if (reap(pids[static_cast<std::size_t>(i - 1)], r.ok ? kReportTimeoutS : 1.0) != 0) r.ok = false;
+  }
+  if (published) {
+    std::istringstream in(recorder.result_line().substr(7));
+    in >> ring.received >> ring.count;
+    for (std::uint64_t ns; in >> ns;) ring.latency_us.push_back(static_cast<double>(ns) / 1000.0);
+    ring.ok = true;
+  } else if (ring.error.empty()) {
+    ring.error = "the ring did not match within " + std::to_string(c.match_timeout_s) + " s";
+  }
+  std::cout << "| bare ring, from the source to | stage | received | lost % | p50 (us) | p90 (us) | p99 (us) | max (us) |\n"
+            << "|---|---|---|---|---|---|---|---|\n";
+  for (int i = 0; i < o.chain; ++i) {
+    const RunResult& r = stages[static_cast<std::size_t>(i)];
+    const bool last = i == o.chain - 1;
+    const std::string who = last ? "ring" : "relay";
+    print_row(who, last ? "0 (back)" : std::to_string(i + 1), r.received, r.count == 0 ? o.count : r.count,
+              summarize({&r}));
+    if (!r.ok || 2 * r.received < static_cast<std::size_t>(o.count)) {
+      std::cerr << "hop_latency_bench: " << who << " stage " << (last ? 0 : i + 1) << " received " << r.received
+                << "/" << o.count << (r.error.empty() ? "" : " (" + r.error + ")") << "\n";
+      status = 1;
+    }
+  }
+  return status;
+}
 }  // namespace
 }  // namespace mavstack::bench
 
@@ -395,6 +535,8 @@ int main(int argc, char** argv) {
   using namespace mavstack::bench;
   try {
     const Options o = parse(argc, argv);
+    if (o.role == "relay") return relay_main(o);
+    if (o.chain != 0) return chain_main(o);
     return o.role == "sub" ? subscriber_main(o) : parent_main(o);
   } catch (const std::exception& e) {
     std::cerr << "hop_latency_bench: " << e.what() << "\n";

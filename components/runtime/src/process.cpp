@@ -205,35 +205,35 @@ void publish_status(dds::Writer<msg::ComponentStatus>& writer, const ProcessSpec
 }
 }  // namespace
 
-static void apply_scheduling(const ProcessSpec& spec) {
+void apply_scheduling(const std::string& name, const std::vector<int>& cpus, int realtime_priority) {
   // Before the participant: threads inherit policy and affinity, so DDS's receive threads get them too.
-  if (!spec.cpus.empty()) {
+  if (!cpus.empty()) {
     cpu_set_t set;
     CPU_ZERO(&set);
-    for (int c : spec.cpus) CPU_SET(c, &set);
+    for (int c : cpus) CPU_SET(c, &set);
     if (sched_setaffinity(0, sizeof set, &set) != 0) {
-      log::warn(spec.name, "cannot run on CPUs " + cpu_list(spec.cpus) + ": " + std::strerror(errno) +
+      log::warn(name, "cannot run on CPUs " + cpu_list(cpus) + ": " + std::strerror(errno) +
                                "; running on any CPU");
     } else {
-      log::info(spec.name, "on CPUs " + cpu_list(spec.cpus));
+      log::info(name, "on CPUs " + cpu_list(cpus));
     }
   }
-  if (spec.realtime_priority > 0) {
+  if (realtime_priority > 0) {
     // A process at SCHED_FIFO is not preempted by normal ones (recorder, ground station, builds); the
     // kernel's RT throttling (sched_rt_runtime_us) still leaves them 5 % of each second.
     sched_param param{};
-    param.sched_priority = spec.realtime_priority;
+    param.sched_priority = realtime_priority;
     if (sched_setscheduler(0, SCHED_FIFO, &param) != 0) {
-      log::warn(spec.name, "cannot run at SCHED_FIFO priority " + std::to_string(spec.realtime_priority) + ": " +
+      log::warn(name, "cannot run at SCHED_FIFO priority " + std::to_string(realtime_priority) + ": " +
                                std::strerror(errno) + "; running with normal scheduling");
     } else {
-      log::info(spec.name, "SCHED_FIFO priority " + std::to_string(spec.realtime_priority));
+      log::info(name, "SCHED_FIFO priority " + std::to_string(realtime_priority));
     }
   }
 }
 
 ProcessResult run_process(const ProcessSpec& spec, const std::atomic<bool>& stop) {
-  apply_scheduling(spec);
+  apply_scheduling(spec.name, spec.cpus, spec.realtime_priority);
   dds::ParticipantOptions popts;
   popts.domain_id = spec.domain_id;
   popts.name = spec.name;

@@ -75,6 +75,10 @@ struct SchedulingKeys {
 SchedulingKeys read_scheduling(const config::ConfigNode& node, ProcessSpec* spec);
 /// "0,1": as `mav run --cpus` takes them.
 std::string cpu_list(const std::vector<int>& cpus);
+/// Pins the calling process to `cpus` (empty: any) and runs it at SCHED_FIFO `realtime_priority` (0: normal).
+/// Call before creating the participant: threads inherit both. Warns under `name` and goes on without
+/// what it may not set (no CAP_SYS_NICE, a CPU that does not exist).
+void apply_scheduling(const std::string& name, const std::vector<int>& cpus, int realtime_priority);
 
 /// Runs the process until `stop` becomes true, the duration passes, or all components finished.
 /// Creates exactly one participant. @throws std::runtime_error if DDS entities cannot be created.
