@@ -24,7 +24,7 @@ import sys
 import yaml
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-DEPLOYMENTS = ["sim_multi_process", "sim_multi_process_rt", "sim_composed"]
+DEPLOYMENTS = ["sim_multi_process", "sim_multi_process_rt", "sim_composed", "sim_composed_rt"]
 CHAIN_HOPS = 4  # imu -> vehicle_state -> rate_thrust_command -> angular_accel_thrust -> rotor_command
 # The ring's stages in the chain's order: the process file each deployment entry names -> stage.
 RING_STAGES = {"plant": 0, "estimator": 1, "position_controller": 2, "rate_controller": 3, "allocator": 4}

@@ -189,8 +189,8 @@ std::string ring_topic(const HopConfig& c, int i) { return c.topic_name + "_ring
 int relay_main(const Options& o) {
   HopConfig c = config_for(o, o.qos_file);
   c.domain_id = o.domain;
-  runtime::apply_scheduling("relay " + std::to_string(o.index), o.cpus.empty() ? std::vector<int>{} : std::vector<int>{o.cpus[o.index]},
-                            o.priority);
+  const std::vector<int> cpu = o.cpus.empty() ? std::vector<int>{} : std::vector<int>{o.cpus[o.index]};
+  runtime::apply_scheduling("relay " + std::to_string(o.index), cpu, o.priority);
   HopRecorder recorder(c);
   const auto ready = [&] { write_all(o.report_fd, "ready\n"); };
   if (!run_bare_relay(c, ring_topic(c, o.index - 1), ring_topic(c, o.index), recorder, ready)) {
@@ -288,19 +288,23 @@ pid_t spawn_self(std::vector<std::string> args, int* read_fd) {
   return pid;
 }
 
-// Reads a child's "result ..." line into r (ok, received, count, latency_us) or sets r.error.
+// Parses a HopRecorder::result_line into r (ok, received, count, latency_us), or sets r.error.
+void parse_result(const std::string& line, const std::string& who, RunResult& r) {
+  if (line.rfind("result ", 0) != 0) {
+    r.error = "no result from " + who;
+    return;
+  }
+  std::istringstream in(line.substr(7));
+  in >> r.received >> r.count;
+  r.latency_us.reserve(r.received);
+  for (std::uint64_t ns; in >> ns;) r.latency_us.push_back(static_cast<double>(ns) / 1000.0);
+  r.ok = r.latency_us.size() == r.received;
+  if (!r.ok) r.error = "malformed result line from " + who;
+}
+
 void read_result(LineReader& from_child, const std::string& who, RunResult& r) {
   std::string line;
-  if (from_child.read_line(line, kReportTimeoutS) && line.rfind("result ", 0) == 0) {
-    std::istringstream in(line.substr(7));
-    in >> r.received >> r.count;
-    r.latency_us.reserve(r.received);
-    for (std::uint64_t ns; in >> ns;) r.latency_us.push_back(static_cast<double>(ns) / 1000.0);
-    r.ok = r.latency_us.size() == r.received;
-    if (!r.ok) r.error = "malformed result line from " + who;
-  } else {
-    r.error = "no result from " + who;
-  }
+  parse_result(from_child.read_line(line, kReportTimeoutS) ? line : std::string(), who, r);
 }
 
 RunResult run_one(const Options& o, const HopConfig& base, const std::string& impl, int round, int domain) {
@@ -505,10 +509,9 @@ int chain_main(const Options& o) {
     if (reap(pids[static_cast<std::size_t>(i - 1)], r.ok ? kReportTimeoutS : 1.0) != 0) r.ok = false;
   }
   if (published) {
-    std::istringstream in(recorder.result_line().substr(7));
-    in >> ring.received >> ring.count;
-    for (std::uint64_t ns; in >> ns;) ring.latency_us.push_back(static_cast<double>(ns) / 1000.0);
-    ring.ok = true;
+    std::string line = recorder.result_line();
+    line.pop_back();  // its '\n'
+    parse_result(line, "the ring", ring);
   } else if (ring.error.empty()) {
     ring.error = "the ring did not match within " + std::to_string(c.match_timeout_s) + " s";
   }
