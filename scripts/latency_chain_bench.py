@@ -155,6 +155,9 @@ def print_table(before, after, bare, flights, unrecorded, ring):
     for part, label in (("e2e", "to stage 4"), ("loop", "back to stage 0")):
         print(f"| bare ring {label}, shaped and scheduled like the deployment (mean of before and after) | " +
               " | ".join(fmt(ring[RING_OF[d]][part]) if d in RING_OF else "-" for d in names) + " |")
+    print("| bare ring back to stage 0 / 5 isolated bare hops (p50 ; p99) | " + " | ".join(
+        f"{ring[RING_OF[d]]['loop']['p50'] / (5 * bare['p50']):.2f}x ; "
+        f"{ring[RING_OF[d]]['loop']['p99'] / (5 * bare['p99']):.2f}x" if d in RING_OF else "-" for d in names) + " |")
     r = {d: ratios(bare, flights, unrecorded, ring, d) for d in names}
     for i, label in enumerate(RATIO_LABELS):
         print(f"| {label} (p50 ; p99) | " + " | ".join(rt(r[d][i]) for d in names) + " |")

@@ -1,10 +1,11 @@
 # deploy/deployments/sim_composed.yaml scheduled for latency (Linux): the composed stack at SCHED_FIFO
-# priority 30, pinned to CPU 0, so that the recorder and the ground station (on the other CPU) never
-# preempt the chain; measured in docs/BENCHMARKS.md. Without CAP_SYS_NICE (or root), or with fewer CPUs,
-# the process warns and runs with normal scheduling / anywhere. For real-time flights only (scenario
-# `mode: realtime`, e.g. deploy/scenarios/latency_serial.yaml): in lockstep the stack runs flat out and, at
-# SCHED_FIFO, leaves other processes only the kernel's 5 % of that CPU.
+# priority 30, so that the recorder and the ground station never preempt the chain. Not pinned: on one CPU
+# its plant, its DDS threads and the deferred writes to other processes queue behind each other (measured
+# in docs/BENCHMARKS.md: p99 35-37 us pinned against 28-34 us not; max under 0.6 ms against up to 34 ms
+# with normal scheduling). Without CAP_SYS_NICE (or root) the process warns and runs with normal
+# scheduling. For real-time flights only (scenario `mode: realtime`, e.g. deploy/scenarios/latency_serial.yaml):
+# in lockstep the stack runs flat out and, at SCHED_FIFO, leaves other processes only the kernel's 5 %.
 deployment:
   name: sim_composed_rt
 processes:
-  - {file: ../processes/sim_composed.yaml, realtime_priority: 30, cpus: [0]}
+  - {file: ../processes/sim_composed.yaml, realtime_priority: 30}
