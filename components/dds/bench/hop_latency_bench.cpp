@@ -98,6 +98,7 @@ Options parse(int argc, char** argv) {
     if (o.chain < 2 || o.chain > 16) usage("--chain is 2..16 stages");
     if (!o.cpus.empty() && static_cast<int>(o.cpus.size()) != o.chain) usage("--cpus needs one CPU per stage");
     if (o.priority > 99) usage("--priority is 0..99");
+    if (o.domain_base > 232) usage("--domain-base past 232");
     if (o.role == "relay" && (o.index < 1 || o.index >= o.chain || o.domain < 0 || o.report_fd < 0)) {
       usage("--role relay needs --index 1..chain-1, --domain and --report-fd");
     }
