@@ -11,6 +11,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   iproute2                                         # ip netns for the network tests
   python3                                          # checkers of some CLI tests
+  python3-yaml                                     # scripts/latency_chain_bench.py reads deployment files
   gnuplot-nox                                      # plots of `mav report`
 )
 command -v node >/dev/null 2>&1 && command -v npm >/dev/null 2>&1 || packages+=(nodejs npm)
