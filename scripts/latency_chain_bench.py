@@ -67,8 +67,8 @@ def bare_ring(bench, domain, placement=None):
     return {"e2e": rows["4"], "loop": rows["0 (back)"]}
 
 
-def rings(bench, domain):
-    return {"normal": bare_ring(bench, domain), "rt": bare_ring(bench, domain + 1, ring_placement("sim_multi_process_rt"))}
+def rings(bench, domain, rt_placement):
+    return {"normal": bare_ring(bench, domain), "rt": bare_ring(bench, domain + 1, rt_placement)}
 
 
 def mean_ring(a, b):
@@ -111,10 +111,11 @@ def fly(mav, scenario, deployment, domain, out_dir, record):
 
 def measure(mav, bench, scenario, out_dir):
     """One repetition: bare hop and rings, every deployment recorded then unrecorded, bare hop and rings again."""
-    before, rings_before = bare_hop(bench, 210), rings(bench, 220)
+    rt_placement = ring_placement("sim_multi_process_rt")
+    before, rings_before = bare_hop(bench, 210), rings(bench, 220, rt_placement)
     flights = {d: fly(mav, scenario, d, 200 + i, out_dir, True) for i, d in enumerate(DEPLOYMENTS)}
     unrecorded = {d: fly(mav, scenario, d, 200 + i, out_dir, False) for i, d in enumerate(DEPLOYMENTS)}
-    after, rings_after = bare_hop(bench, 214), rings(bench, 222)
+    after, rings_after = bare_hop(bench, 214), rings(bench, 222, rt_placement)
     bare = {k: (before[k] + after[k]) / 2 for k in ("p50", "p99", "max")}
     ring = {name: mean_ring(rings_before[name], rings_after[name]) for name in rings_before}
     return before, after, bare, flights, unrecorded, ring

@@ -181,7 +181,7 @@ add_test(NAME fly_realtime_multi_process_fifo
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/flight/check_fly.py ${mav}
           ${CMAKE_CURRENT_SOURCE_DIR}/flight/realtime_fifo_hover.yaml 108 takeoff=0.1:0.3 hover=0.1:0.3)
 set_tests_properties(fly_realtime_multi_process_fifo PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
-# And the composed stack at SCHED_FIFO, pinned (deploy/deployments/sim_composed_rt.yaml).
+# And the composed stack at SCHED_FIFO (deploy/deployments/sim_composed_rt.yaml).
 add_test(NAME fly_realtime_composed_fifo
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/flight/check_fly.py ${mav}
           ${CMAKE_CURRENT_SOURCE_DIR}/flight/realtime_fifo_hover.yaml 109

@@ -187,11 +187,15 @@ int subscriber_main(const Options& o) {
 // The ring's topics: stage i writes ring_topic(i), stage i+1 (mod n) reads it; all on the 'imu' profile.
 std::string ring_topic(const HopConfig& c, int i) { return c.topic_name + "_ring" + std::to_string(i); }
 
+// Pins the calling stage to its CPU of --cpus (none given: any) at --priority.
+void schedule_stage(const Options& o, int stage, const std::string& name) {
+  runtime::apply_scheduling(name, o.cpus.empty() ? std::vector<int>{} : std::vector<int>{o.cpus[stage]}, o.priority);
+}
+
 int relay_main(const Options& o) {
   HopConfig c = config_for(o, o.qos_file);
   c.domain_id = o.domain;
-  const std::vector<int> cpu = o.cpus.empty() ? std::vector<int>{} : std::vector<int>{o.cpus[o.index]};
-  runtime::apply_scheduling("relay " + std::to_string(o.index), cpu, o.priority);
+  schedule_stage(o, o.index, "relay " + std::to_string(o.index));
   HopRecorder recorder(c);
   const auto ready = [&] { write_all(o.report_fd, "ready\n"); };
   if (!run_bare_relay(c, ring_topic(c, o.index - 1), ring_topic(c, o.index), recorder, ready)) {
@@ -485,8 +489,7 @@ int chain_main(const Options& o) {
     pids.push_back(spawn_self(args, &fd));
     from_relay.push_back(std::make_unique<LineReader>(fd));
   }
-  runtime::apply_scheduling("ring source", o.cpus.empty() ? std::vector<int>{} : std::vector<int>{o.cpus[0]},
-                            o.priority);
+  schedule_stage(o, 0, "ring source");
   HopRecorder recorder(c);
   const PeerReady relays_ready = [&] {
     std::string line;
@@ -510,9 +513,7 @@ int chain_main(const Options& o) {
     if (reap(pids[static_cast<std::size_t>(i - 1)], r.ok ? kReportTimeoutS : 1.0) != 0) r.ok = false;
   }
   if (published) {
-    std::string line = recorder.result_line();
-    line.pop_back();  // its '\n'
-    parse_result(line, "the ring", ring);
+    parse_result(recorder.result_line(), "the ring", ring);
   } else if (ring.error.empty()) {
     ring.error = "the ring did not match within " + std::to_string(c.match_timeout_s) + " s";
   }
