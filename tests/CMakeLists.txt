@@ -208,7 +208,7 @@ target_compile_definitions(sysid_node_test PRIVATE MAVSTACK_SOURCE_DIR="${MAVSTA
 gtest_discover_tests(sysid_node_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 180)
 
 # DDS tests that host a process spec on a thread (support/hosted_process.hpp).
-foreach(t control_nodes_test estimator_node_test trajectory_service_test sysid_node_test)
+foreach(t control_nodes_test estimator_node_test plant_node_test trajectory_service_test sysid_node_test)
   target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 endforeach()
 

@@ -13,6 +13,7 @@ components:
       sim_file: ../sim/default.yaml
       mode: lockstep
       wait_for_readers: 2        # imu readers before the clock starts: estimator and rate loop
+      wait_for_pose_readers: 1   # pose readers too: the estimator
   - name: estimator
     type: estimator
     config_file: ../estimation/ekf.yaml

@@ -21,7 +21,8 @@
 namespace mavstack::sim {
 PlantNodeConfig load_plant_node_config(const config::ConfigNode& node) {
   node.reject_unknown_keys({"vehicle", "sim", "sim_file", "mode", "lockstep_timeout_s", "lockstep_retries",
-                            "duration_s", "wait_for_readers", "wait_for_truth_readers", "discovery_timeout_s"});
+                            "duration_s", "wait_for_readers", "wait_for_pose_readers", "wait_for_truth_readers",
+                            "extra_readers", "discovery_timeout_s"});
   PlantNodeConfig c;
   c.vehicle_file = node.resolve_path(node.read_required<std::string>("vehicle"));
   c.setup = allocation::load_allocation_file(c.vehicle_file, &allocation::process_geometry_registry());
@@ -43,13 +44,17 @@ PlantNodeConfig load_plant_node_config(const config::ConfigNode& node) {
   node.read_optional("lockstep_retries", &c.lockstep_retries);
   node.read_optional("duration_s", &c.duration_s);
   node.read_optional("wait_for_readers", &c.wait_for_readers);
+  node.read_optional("wait_for_pose_readers", &c.wait_for_pose_readers);
   node.read_optional("wait_for_truth_readers", &c.wait_for_truth_readers);
+  node.read_optional("extra_readers", &c.extra_readers);
   node.read_optional("discovery_timeout_s", &c.discovery_timeout_s);
   node.check(c.lockstep_timeout_s > 0.0, "lockstep_timeout_s", "must be > 0");
   node.check(c.lockstep_retries >= 0, "lockstep_retries", "must be >= 0");
   node.check(c.duration_s >= 0.0, "duration_s", "must be >= 0 (0: until stopped)");
   node.check(c.wait_for_readers >= 0, "wait_for_readers", "must be >= 0");
+  node.check(c.wait_for_pose_readers >= 0, "wait_for_pose_readers", "must be >= 0");
   node.check(c.wait_for_truth_readers >= 0, "wait_for_truth_readers", "must be >= 0");
+  node.check(c.extra_readers >= 0, "extra_readers", "must be >= 0");
   node.check(c.discovery_timeout_s > 0.0, "discovery_timeout_s", "must be > 0");
   try {
     // Built here so that a vehicle the physics cannot take (e.g. the lumped form) fails at load.
@@ -186,13 +191,17 @@ class PlantNode : public runtime::Component {
   }
 
   void run() {
-    const auto wait_for_readers = [&](const auto& writer, int count, const char* topic) {
+    // A reader outside the deployment (the recorder) matches too and must not stand in for one of the
+    // stack's: a clock started early costs the estimator its first samples, and the flight differs.
+    const auto wait_for_readers = [&](const auto& writer, int stack_count, const char* topic) {
+      const int count = stack_count > 0 ? stack_count + config_.extra_readers : 0;
       if (count > 0 && !writer.wait_for_matched(count, config_.discovery_timeout_s)) {
         log::warn(name_, "fewer than " + std::to_string(count) + " " + topic + " readers after " +
                              std::to_string(config_.discovery_timeout_s) + " s; starting anyway");
       }
     };
     wait_for_readers(imu_writer_, config_.wait_for_readers, "imu");
+    wait_for_readers(pose_writer_, config_.wait_for_pose_readers, "pose");
     wait_for_readers(truth_writer_, config_.wait_for_truth_readers, "ground_truth");
     if (config_.mode == ClockMode::kLockstep && !command_reader_.wait_for_matched(1, config_.discovery_timeout_s)) {
       log::warn(name_, "no rotor_command writer matched: lockstep will time out on every step");

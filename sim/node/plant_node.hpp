@@ -21,8 +21,10 @@ struct PlantNodeConfig {
   double lockstep_timeout_s{0.05};     // wall time to wait for the answer before re-sending the IMU sample
   int lockstep_retries{2};             // re-sends before stepping on without an answer (a counted timeout)
   double duration_s{0.0};              // simulated time to run (s); 0: until stopped
-  int wait_for_readers{1};             // imu readers to match before the clock starts
-  int wait_for_truth_readers{0};       // ground_truth readers too (scenario runner, recorder: nothing missed)
+  int wait_for_readers{1};             // the stack's imu readers to match before the clock starts
+  int wait_for_pose_readers{0};        // ... and pose readers (the estimator: it initializes from the first)
+  int wait_for_truth_readers{0};       // ... and ground_truth readers (a scenario runner: nothing missed)
+  int extra_readers{0};                // readers outside the deployment (a recorder) added to each count above
   double discovery_timeout_s{15.0};    // ... waited at most this long (wall s)
 };
 /// @throws config::ConfigError naming file, line and key.

@@ -276,6 +276,43 @@ TEST(ControlNodes, RateControllerCommandTriggerUsesTheAnsweredImuSample) {
   EXPECT_TRUE(ok) << "no output answering a command";
 }
 
+// Command trigger (lockstep), step 0 in the order a composed stack delivers it: state and command before
+// the rate loop's IMU sample. The answer waits for the sample (an empty slot once passed for a sample
+// stamped 0), and a re-sent sample gets the same answer again (the first may have been lost).
+TEST(ControlNodes, RateControllerCommandTriggerWaitsForStepZerosSampleAndRepeatsItsAnswer) {
+  RateLoopRig rig(72, "process: {name: rc0, domain_id: 72}\n"
+                      "components: [{name: rc, type: rate_controller, config: {trigger: command}}]\n");
+  ASSERT_TRUE(rig.matched());
+  const rate_control::RateControllerConfig defaults;
+  msg::VehicleState s = state_at(0);
+  s.gyro_bias_B({0.0, 0.0, 0.0});
+  msg::RateThrustCommand c;
+  c.header().stamp_ns(0);
+  c.w_cmd_B({1.0, 0.0, 0.0});
+  c.thrust_m_s2(10.0);
+  for (int i = 0; i < 20; ++i) {  // best effort: repeated until surely delivered; a repeat changes nothing
+    rig.state_writer.write(s);
+    rig.cmd_writer.write(c);
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  EXPECT_TRUE(rig.outputs.items().empty()) << "answered step 0 before its IMU sample arrived";
+  msg::ImuSample imu;
+  imu.header().stamp_ns(0);
+  imu.gyro_B({0.25, 0.0, 0.0});
+  rig.imu_writer.publish(imu);
+  ASSERT_TRUE(rig.outputs.wait_for(1, kTimeoutS));
+  const msg::AngularAccelThrust first = rig.outputs.items()[0];
+  EXPECT_EQ(first.header().stamp_ns(), 0u);
+  EXPECT_EQ(first.status_flags(), 0u);
+  EXPECT_EQ(first.w_dot_cmd_B()[0], defaults.k_w.x() * (1.0 - 0.25));
+  rig.imu_writer.write(imu);  // the plant re-sends the step
+  ASSERT_TRUE(rig.outputs.wait_for(2, kTimeoutS)) << "a re-sent step got no answer";
+  const msg::AngularAccelThrust again = rig.outputs.items()[1];
+  EXPECT_EQ(again.header().seq(), first.header().seq());
+  EXPECT_EQ(again.w_dot_cmd_B(), first.w_dot_cmd_B());
+  EXPECT_EQ(again.thrust_m_s2(), first.thrust_m_s2());
+}
+
 // allocator: rotor speeds equal the core's for the same u_i, reproduce u_i through Eq. 18, and a
 // runtime failure set takes rotor 1 out (speed 0) and removes yaw from the attainable axes.
 TEST(ControlNodes, AllocatorAllocatesAndAppliesRuntimeRotorFailure) {

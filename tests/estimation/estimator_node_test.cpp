@@ -4,7 +4,10 @@
 
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
+#include <mutex>
 #include <thread>
+#include <vector>
 
 #include "mavstack/config/config_node.hpp"
 #include "mavstack/dds/endpoint.hpp"
@@ -79,6 +82,77 @@ TEST(EstimatorNode, InitializesAndResetsOnRequest) {
   feed(1.5);
   EXPECT_NE(flags.load() & msg::STATE_OK, 0u) << "not ok again after the reset";
   EXPECT_GT(states.load(), 1000);
+}
+
+// Lockstep: a re-sent IMU sample (the plant asks again when an answer is late) is answered with the state
+// first published for it, also when a pose fused since then has changed the filter.
+TEST(EstimatorNode, AnswersAResentImuSampleWithTheSameState) {
+  test::HostedProcess host("process: {name: est2, domain_id: 79}\ncomponents:\n  - {name: ekf, type: estimator}\n");
+  dds::ParticipantOptions o;
+  o.domain_id = 79;
+  o.name = "sensors";
+  dds::Participant p(o);
+  dds::Writer<msg::ImuSample> imu(p, "imu");
+  dds::Writer<msg::PoseMeasurement> pose(p, "pose");
+  std::mutex m;
+  std::condition_variable cv;
+  std::vector<msg::VehicleState> states;
+  dds::Reader<msg::VehicleState> state(p, "vehicle_state", [&](const msg::VehicleState& s, const dds::SampleInfo&) {
+    std::lock_guard<std::mutex> lock(m);
+    states.push_back(s);
+    cv.notify_all();
+  });
+  ASSERT_TRUE(imu.wait_for_matched(1, 15.0));
+  ASSERT_TRUE(pose.wait_for_matched(1, 15.0));
+  ASSERT_TRUE(state.wait_for_matched(1, 15.0));
+  const auto wait_states = [&](std::size_t n) {
+    std::unique_lock<std::mutex> lock(m);
+    return cv.wait_for(lock, std::chrono::seconds(5), [&] { return states.size() >= n; });
+  };
+  const auto send_pose = [&](std::uint64_t t, double z) {
+    msg::PoseMeasurement pm;
+    pm.header().stamp_ns(t);
+    pm.p_W({0.0, 0.0, z});
+    pm.q_WB({1.0, 0.0, 0.0, 0.0});
+    pose.publish(pm);
+  };
+  // Lockstep by hand, at rest at 1 m: each sample waits for its state; a pose every 50 ms, after the state.
+  msg::ImuSample s;
+  s.accel_B({0.0, 0.0, 9.81});
+  std::uint64_t t = 0;
+  for (int k = 1; k <= 1500; ++k) {
+    t = static_cast<std::uint64_t>(k) * 1'000'000ull;
+    s.header().stamp_ns(t);
+    imu.publish(s);
+    ASSERT_TRUE(wait_states(static_cast<std::size_t>(k))) << "no state for step " << k;
+    if (t % 50'000'000ull == 0) send_pose(t, 1.0);
+  }
+  {
+    std::lock_guard<std::mutex> lock(m);
+    ASSERT_NE(states.back().status_flags() & msg::STATE_OK, 0u) << "not initialized after 1.5 s at rest";
+  }
+  // Step k's state, then a pose stamped k 5 cm off (fused at once), then step k asked again.
+  t += 1'000'000ull;
+  s.header().stamp_ns(t);
+  imu.publish(s);
+  ASSERT_TRUE(wait_states(1501));
+  send_pose(t, 1.05);
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  imu.write(s);
+  ASSERT_TRUE(wait_states(1502)) << "no answer to the re-sent sample";
+  // The next step carries the pose: the filter did take it in.
+  s.header().stamp_ns(t + 1'000'000ull);
+  imu.publish(s);
+  ASSERT_TRUE(wait_states(1503));
+  std::lock_guard<std::mutex> lock(m);
+  const msg::VehicleState& first = states[1500];
+  const msg::VehicleState& again = states[1501];
+  EXPECT_EQ(again.header().stamp_ns(), t);
+  EXPECT_EQ(again.header().seq(), first.header().seq());
+  EXPECT_EQ(again.p_W(), first.p_W());
+  EXPECT_EQ(again.v_W(), first.v_W());
+  EXPECT_EQ(again.q_WB(), first.q_WB());
+  EXPECT_GT(states[1502].p_W()[2] - first.p_W()[2], 1e-4) << "the pose was not fused";
 }
 }  // namespace
 }  // namespace mavstack

@@ -17,6 +17,7 @@
 #include "mavstack/msg/sensors.h"
 #include "mavstack/runtime/process.hpp"
 #include "mavstack/sim/plant.hpp"
+#include "hosted_process.hpp"
 #include "plant_conversions.hpp"
 
 namespace mavstack {
@@ -32,11 +33,15 @@ std::uint64_t counter(const runtime::ProcessResult& r, const std::string& name) 
   return 0;
 }
 
+std::string plant_yaml(int domain, const std::string& extra) {
+  return "process: {name: plant, domain_id: " + std::to_string(domain) +
+         "}\ncomponents:\n  - {name: plant, type: plant, config: {vehicle: " + kVehicle + ", sim_file: " + kSim + ", " +
+         extra + "}}\n";
+}
+
 runtime::ProcessSpec plant_process(int domain, const std::string& extra) {
-  const std::string yaml = "process: {name: plant, domain_id: " + std::to_string(domain) +
-                           "}\ncomponents:\n  - {name: plant, type: plant, config: {vehicle: " + kVehicle +
-                           ", sim_file: " + kSim + ", " + extra + "}}\n";
-  return runtime::load_process_spec(config::ConfigNode::load_string(yaml, "plant_test.yaml"), runtime::builtin_registry());
+  return runtime::load_process_spec(config::ConfigNode::load_string(plant_yaml(domain, extra), "plant_test.yaml"),
+                                    runtime::builtin_registry());
 }
 
 TEST(PlantNode, LockstepMatchesTheCoreBitForBit) {
@@ -137,6 +142,35 @@ TEST(PlantNode, UnansweredLockstepStepsAreResentThenCountedAsTimeouts) {
   EXPECT_EQ(counter(result, "lockstep_resends"), 20u);
   EXPECT_EQ(result.components.at(0).health.level, 1);
 }
+// The clock starts once the stack's readers matched, counted on top of the extra readers (a recorder):
+// a recorder's imu and pose readers do not stand in for the estimator's.
+TEST(PlantNode, ExtraReadersDoNotStandInForTheStacksReaders) {
+  constexpr int kDomain = 80;
+  const auto participant = [](const char* name) {
+    dds::ParticipantOptions o;
+    o.domain_id = kDomain;
+    o.name = name;
+    return dds::Participant(o);
+  };
+  std::atomic<int> imu_count{0};
+  const auto count = [&](const msg::ImuSample&, const dds::SampleInfo&) { ++imu_count; };
+  const auto ignore = [](const msg::PoseMeasurement&, const dds::SampleInfo&) {};
+  dds::Participant recorder = participant("recorder");
+  dds::Reader<msg::ImuSample> recorder_imu(recorder, "imu", count);
+  dds::Reader<msg::PoseMeasurement> recorder_pose(recorder, "pose", ignore);
+  test::HostedProcess plant(plant_yaml(kDomain, "mode: realtime, duration_s: 0.2, wait_for_readers: 1, "
+                                                   "wait_for_pose_readers: 1, extra_readers: 1, discovery_timeout_s: 60"));
+  ASSERT_TRUE(recorder_imu.wait_for_matched(1, 15.0));
+  dds::Participant estimator = participant("estimator");
+  dds::Reader<msg::ImuSample> estimator_imu(estimator, "imu", count);
+  ASSERT_TRUE(estimator_imu.wait_for_matched(1, 15.0));
+  std::this_thread::sleep_for(std::chrono::seconds(1));
+  EXPECT_EQ(imu_count.load(), 0) << "started without the stack's pose reader";
+  dds::Reader<msg::PoseMeasurement> estimator_pose(estimator, "pose", ignore);
+  for (int i = 0; i < 150 && imu_count.load() == 0; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  EXPECT_GT(imu_count.load(), 0) << "did not start once every reader matched";
+}
+
 // Real time: the plant steps on the wall clock with whatever command it has (none here: disarmed, it
 // stays landed), integrates the measured elapsed time and finishes at the configured simulated time.
 TEST(PlantNode, RealtimeModeRunsOnTheWallClockWithoutAnswers) {

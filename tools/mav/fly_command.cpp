@@ -162,8 +162,10 @@ std::vector<std::string> deployment_overrides(const Scenario& s, bool recording)
     for (const auto& c : p.spec.components) {
       if (c.type == "plant") {
         plant = true;
-        // The clock starts once this runner (and the recorder) read ground truth: nothing is missed.
-        sets.push_back(c.name + ".wait_for_truth_readers=" + std::to_string(recording ? 2 : 1));
+        // The clock starts once this runner reads ground truth, and the recorder, if any, reads every
+        // topic the plant waits for: nothing is missed, and the recorder does not count as a stack reader.
+        sets.push_back(c.name + ".wait_for_truth_readers=1");
+        if (recording) sets.push_back(c.name + ".extra_readers=1");
         if (s.seed) sets.push_back(c.name + ".sim.seed=" + std::to_string(*s.seed));
         if (!s.mode.empty()) sets.push_back(c.name + ".mode=" + s.mode);
         if (s.sim_yaml) sets.push_back(c.name + ".sim=" + *s.sim_yaml);

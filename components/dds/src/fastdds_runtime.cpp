@@ -568,6 +568,7 @@ ReaderCore::ReaderCore(Participant& participant, std::string_view topic_key, con
     throw std::runtime_error("topic '" + r.dds_name + "': data_reader profile '" + r.profile + "' not found in '" +
                              r.participant->qos_file + "'");
   }
+  if (options.in_write_order) qos.data_sharing().off();
   r.local_qos = summary(qos.reliability().kind, qos.durability().kind, deadline_of(*r.info), qos.history().depth, true);
   fdds::Topic* topic = r.participant->topic_for(r.dds_name, type);
   r.reader = r.participant->subscriber->create_datareader(topic, qos, &r, fdds::StatusMask::all());

@@ -33,19 +33,27 @@ class EstimationNode : public runtime::Component {
           if (held_poses_.size() == kMaxHeldPoses) held_poses_.erase(held_poses_.begin());
           held_poses_.push_back(to_core(p));
           fuse_held_poses();
-        }),
+        }, in_write_order()),
         imu_reader_(ctx.participant, "imu", [this](const msg::ImuSample& imu, const dds::SampleInfo&) {
           const ImuInput input = to_core(imu);
-          msg::VehicleState out;
+          bool repeat = false;
           {
             std::lock_guard<std::mutex> lock(mutex_);
-            out = to_msg(core_.add_imu(input), imu.header());
+            // The plant re-sends a step's sample when its answer is late: answer with the state first
+            // published for it, not one that has since taken in a pose, so a late answer changes nothing.
+            repeat = published_imu_stamp_ns_ == input.stamp_ns;
+            if (!repeat) last_state_ = to_msg(core_.add_imu(input), imu.header());
           }
-          state_writer_.publish(out);
+          // imu callbacks never run concurrently: only this one touches last_state_
+          if (repeat) {
+            state_writer_.write(last_state_);  // same sample, same number
+          } else {
+            state_writer_.publish(last_state_);
+          }
           std::lock_guard<std::mutex> lock(mutex_);
           published_imu_stamp_ns_ = input.stamp_ns;
           fuse_held_poses();
-        }) {}
+        }, in_write_order()) {}
 
   runtime::ComponentHealth health() const override {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -81,11 +89,19 @@ class EstimationNode : public runtime::Component {
     held_poses_.erase(held_poses_.begin(), held_poses_.begin() + static_cast<long>(used));
   }
 
+  // The plant writes pose k before IMU k + 1, and its IMU and pose readers here get them in that order,
+  // so pose k is fused before state k + 1 also across processes (see fuse_held_poses).
+  static dds::EndpointOptions in_write_order() {
+    dds::EndpointOptions o;
+    o.in_write_order = true;
+    return o;
+  }
   static constexpr std::size_t kMaxHeldPoses = 64;  // a few seconds of 20 Hz poses without IMU
   mutable std::mutex mutex_;  // guards core_ and held_poses_
   PoseImuEkf core_;
   std::vector<PoseInput> held_poses_;  // in arrival order (= stamp order from one source)
   std::optional<std::uint64_t> published_imu_stamp_ns_;  // of the newest state published
+  msg::VehicleState last_state_;                          // that state
   dds::Writer<msg::VehicleState> state_writer_;
   dds::Reader<msg::ResetRequest> reset_reader_;
   dds::Reader<msg::PoseMeasurement> pose_reader_;  // readers last: destroyed first

@@ -1,5 +1,6 @@
 #include "rate_control_node.hpp"
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <filesystem>
@@ -72,13 +73,18 @@ class RateControlNode : public runtime::Component {
     std::lock_guard<std::mutex> lock(mutex_);
     const std::uint64_t stamp = imu.header().stamp_ns();
     if (trigger_ == RateTrigger::kImu) return compute_locked(imu);
-    resends_ = stamp == last_imu_stamp_ ? resends_ + 1 : 0;  // the plant asks again for this step
+    resends_ = last_imu_stamp_ == stamp ? resends_ + 1 : 0;  // the plant asks again for this step
     last_imu_stamp_ = stamp;
     recent_imu_[next_imu_++ % recent_imu_.size()] = imu;
     // A silent outer loop or a lost state is answered with what there is at the second re-send (the plant
     // re-sends lockstep_retries times, 2 by default, then steps on); never earlier, which would race the
     // command or the state of this very step.
     if (resends_ >= 2 && !answered_locked(stamp)) return compute_locked(imu);
+    // Answered, and asked again: the answer was lost (best effort) or is late; the same answer again.
+    if (resends_ >= 1 && last_output_stamp_ == stamp) {
+      output_writer_.write(last_output_);  // same sample, same number
+      return;
+    }
     answer_if_complete_locked();
   }
 
@@ -88,8 +94,9 @@ class RateControlNode : public runtime::Component {
   void answer_if_complete_locked() {
     if (!command_.present || answered_locked(command_.stamp_ns)) return;
     if (!terms_stamp_ || *terms_stamp_ < command_.stamp_ns) return;
-    for (const msg::ImuSample& imu : recent_imu_) {
-      if (imu.header().stamp_ns() == command_.stamp_ns) return compute_locked(imu);
+    // Only the slots filled so far: an empty one reads as a sample stamped 0, the first step's stamp.
+    for (std::size_t i = 0; i < std::min(next_imu_, recent_imu_.size()); ++i) {
+      if (recent_imu_[i].header().stamp_ns() == command_.stamp_ns) return compute_locked(recent_imu_[i]);
     }
   }
 
@@ -102,8 +109,8 @@ class RateControlNode : public runtime::Component {
     const RateOutput out = core_.update(selected.command, corrected_rates(imu, terms_));
     const bool fallback = selected.fallback() || out.fallback;
     if (fallback) ++fallbacks_;
-    msg::AngularAccelThrust m = to_msg(out, imu.header(), fallback);
-    output_writer_.publish(m);
+    last_output_ = to_msg(out, imu.header(), fallback);
+    output_writer_.publish(last_output_);
     last_output_stamp_ = stamp;
     ++updates_;
   }
@@ -115,11 +122,12 @@ class RateControlNode : public runtime::Component {
   StampedRateCommand command_;
   EstimatorTerms terms_;
   std::optional<std::uint64_t> terms_stamp_;  // stamp of the state terms_ came from
-  std::uint64_t last_imu_stamp_{0};  // command trigger: a repeat is the plant re-sending its step
+  std::optional<std::uint64_t> last_imu_stamp_;  // command trigger: a repeat is the plant re-sending its step
   int resends_{0};
   std::array<msg::ImuSample, 16> recent_imu_{};  // command trigger: the samples awaiting their answer
   std::size_t next_imu_{0};
   std::optional<std::uint64_t> last_output_stamp_;  // none yet (stamp 0 is a valid first step)
+  msg::AngularAccelThrust last_output_;             // the answer stamped last_output_stamp_
   std::atomic<std::uint64_t> updates_{0}, fallbacks_{0};
   dds::Writer<msg::AngularAccelThrust> output_writer_;
   dds::Reader<msg::RateThrustCommand> command_reader_;  // readers last: destroyed first

@@ -14,6 +14,11 @@ namespace mavstack::dds {
 struct EndpointOptions {
   std::string topic_suffix;  // appended to the DDS name: a second instance of a topic ("/echo", "/uav2")
   std::string qos_profile;   // overrides the catalog's profile (tests, tuning); empty: catalog
+  // Reader: samples from another participant on this host come through its shared-memory transport, not
+  // Fast DDS data-sharing, which delivers each reader on its own thread. Readers of one participant set
+  // so get the samples of one writing participant in the order it wrote them, across topics (one port,
+  // one receive thread). Same-process delivery (LocalRoute) is unaffected.
+  bool in_write_order{false};
 };
 
 struct SampleInfo {
