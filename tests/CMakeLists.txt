@@ -34,6 +34,10 @@ config_error_test(duplicate_component run duplicate_component.yaml
   "6:11: components[1].name: component name 'a' is used twice")
 config_error_test(syntax_error run syntax_error.yaml "4:1: invalid YAML: end of sequence flow not found")
 config_error_test(negative_mass check negative_mass.yaml "2:7: mass: must be > 0")
+# A component's config laid over its config_file: errors in either name the file they are in.
+config_error_test(config_overlay_value run estimator_overlay.yaml "7:30: ordered_inputs: expected true or false, got 'maybe'")
+config_error_test(config_overlay_key run estimator_overlay_key.yaml
+  "7:25: unknown key 'gate_chi3' (known: gravity, imu, pose, init, calibration, buffer_duration, imu_rate_hz, max_imu_gap, future_tolerance, gate_chi2, max_consecutive_rejections, pose_timeout, ordered_inputs)")
 add_test(NAME config_error.missing_file
   COMMAND ${expect} 2 "${bad}/no_such_file.yaml: cannot open file: No such file or directory" -- ${mav} run ${bad}/no_such_file.yaml)
 

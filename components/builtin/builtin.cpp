@@ -23,7 +23,7 @@ void register_builtin_components(ComponentRegistry& registry) {
   registry.add("latency_monitor", "rate, losses and latency of any stamped topic",
                &demo::load_latency_monitor_config, &demo::make_latency_monitor);
   registry.add("estimator", "error-state EKF, IMU + delayed pose, Sec. II-A (imu, pose -> vehicle_state)",
-               &estimation::load_ekf_config, &estimation::make_estimation_node);
+               &estimation::load_estimation_node_config, &estimation::make_estimation_node);
   registry.add("position_controller", "inversion-based outer loop, Eqs. 8-14 (vehicle_state -> rate_thrust_command)",
                &position_control::load_inversion_controller_config, &position_control::make_position_control_node);
   registry.add("rate_controller", "proportional body-rate loop (imu -> angular_accel_thrust)",

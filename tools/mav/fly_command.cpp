@@ -174,6 +174,11 @@ std::vector<std::string> deployment_overrides(const Scenario& s, bool recording)
       if (c.type == "rate_controller" && !s.mode.empty()) {
         sets.push_back(c.name + ".trigger=" + std::string(s.mode == "lockstep" ? "command" : "imu"));
       }
+      // Lockstep: the estimator's inputs in write order (the same flight in every deployment); real time:
+      // each on its own delivery thread (lower latency; there is no one flight to reproduce).
+      if (c.type == "estimator" && !s.mode.empty()) {
+        sets.push_back(c.name + ".ordered_inputs=" + std::string(s.mode == "lockstep" ? "true" : "false"));
+      }
     }
   }
   if (!plant && (s.seed || !s.mode.empty() || s.sim_yaml)) {

@@ -6,18 +6,26 @@
 #include <vector>
 
 #include "estimation_conversions.hpp"
+#include "mavstack/config/config_node.hpp"
 #include "mavstack/dds/endpoint.hpp"
 #include "mavstack/common/log.hpp"
 #include "mavstack/estimation/ekf.hpp"
 #include "mavstack/msg/status.h"
 
 namespace mavstack::estimation {
+EstimationNodeConfig load_estimation_node_config(const config::ConfigNode& node) {
+  EstimationNodeConfig c;
+  c.ekf = load_ekf_config(node, {"ordered_inputs"});
+  node.read_optional("ordered_inputs", &c.ordered_inputs);
+  return c;
+}
+
 namespace {
 class EstimationNode : public runtime::Component {
  public:
-  EstimationNode(const runtime::ComponentContext& ctx, const EkfConfig& config)
+  EstimationNode(const runtime::ComponentContext& ctx, const EstimationNodeConfig& config)
       : name_(ctx.instance_name),
-        core_(config),
+        core_(config.ekf),
         state_writer_(ctx.participant, "vehicle_state"),
         reset_reader_(ctx.participant, "reset_request", [this](const msg::ResetRequest& r, const dds::SampleInfo&) {
           const std::string target = r.component_name().to_string();
@@ -33,7 +41,7 @@ class EstimationNode : public runtime::Component {
           if (held_poses_.size() == kMaxHeldPoses) held_poses_.erase(held_poses_.begin());
           held_poses_.push_back(to_core(p));
           fuse_held_poses();
-        }, in_write_order()),
+        }, inputs(config)),
         imu_reader_(ctx.participant, "imu", [this](const msg::ImuSample& imu, const dds::SampleInfo&) {
           const ImuInput input = to_core(imu);
           bool repeat = false;
@@ -53,7 +61,7 @@ class EstimationNode : public runtime::Component {
           std::lock_guard<std::mutex> lock(mutex_);
           published_imu_stamp_ns_ = input.stamp_ns;
           fuse_held_poses();
-        }, in_write_order()) {}
+        }, inputs(config)) {}
 
   runtime::ComponentHealth health() const override {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -89,11 +97,11 @@ class EstimationNode : public runtime::Component {
     held_poses_.erase(held_poses_.begin(), held_poses_.begin() + static_cast<long>(used));
   }
 
-  // The plant writes pose k before IMU k + 1, and its IMU and pose readers here get them in that order,
-  // so pose k is fused before state k + 1 also across processes (see fuse_held_poses).
-  static dds::EndpointOptions in_write_order() {
+  // Ordered: the plant writes pose k before IMU k + 1, and the IMU and pose readers here get them in that
+  // order, so pose k is fused before state k + 1 also across processes (see fuse_held_poses).
+  static dds::EndpointOptions inputs(const EstimationNodeConfig& config) {
     dds::EndpointOptions o;
-    o.in_write_order = true;
+    o.in_write_order = config.ordered_inputs;
     return o;
   }
   static constexpr std::size_t kMaxHeldPoses = 64;  // a few seconds of 20 Hz poses without IMU
@@ -110,7 +118,7 @@ class EstimationNode : public runtime::Component {
 }  // namespace
 
 std::unique_ptr<runtime::Component> make_estimation_node(const runtime::ComponentContext& context,
-                                                         const EkfConfig& config) {
+                                                         const EstimationNodeConfig& config) {
   return std::make_unique<EstimationNode>(context, config);
 }
 }  // namespace mavstack::estimation

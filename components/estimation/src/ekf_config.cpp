@@ -82,11 +82,13 @@ void load_calibration(const ConfigNode& node, CalibrationConfig* c) {
 
 }  // namespace
 
-EkfConfig load_ekf_config(const ConfigNode& node) {
+EkfConfig load_ekf_config(const ConfigNode& node, const std::vector<std::string_view>& also_known) {
   EkfConfig c;
-  node.reject_unknown_keys({"gravity", "imu", "pose", "init", "calibration", "buffer_duration",
-                            "imu_rate_hz", "max_imu_gap", "future_tolerance", "gate_chi2",
-                            "max_consecutive_rejections", "pose_timeout"});
+  std::vector<std::string_view> known{"gravity", "imu", "pose", "init", "calibration", "buffer_duration",
+                                      "imu_rate_hz", "max_imu_gap", "future_tolerance", "gate_chi2",
+                                      "max_consecutive_rejections", "pose_timeout"};
+  known.insert(known.end(), also_known.begin(), also_known.end());
+  node.reject_unknown_keys(known);
   node.read_optional("gravity", &c.gravity_m_s2);
   positive(node, c.gravity_m_s2, "gravity");
   if (node.has("imu")) load_imu(node.child("imu"), &c.imu);

@@ -17,7 +17,9 @@ constexpr const char* kName = "test/ekf.yaml";
 
 EkfConfig load(const std::string& doc) { return load_ekf_config(ConfigNode::load_string(doc, kName)); }
 
-ConfigError error_of(const std::string& doc) { return config::config_error_of(&load_ekf_config, doc, kName); }
+ConfigError error_of(const std::string& doc) {
+  return config::config_error_of([](const ConfigNode& n) { return load_ekf_config(n); }, doc, kName);
+}
 
 // The shipped file loads, equals the defaults, and builds a filter.
 TEST(EkfConfig, ShippedFileMatchesDefaults) {

@@ -166,11 +166,15 @@ ProcessSpec load_process_spec(const config::ConfigNode& root, const ComponentReg
     cs.entry = registry.find(cs.type);
     c.check(cs.entry != nullptr, "type",
             "unknown component type '" + cs.type + "' (known: " + join(registry.types()) + ")");
-    c.check(!(c.has("config") && c.has("config_file")), "config_file", "give either config or config_file, not both");
+    // config_file is the base and config's keys override it (one shared file, a process's own changes).
+    const auto file = [&] {
+      return config::ConfigNode::load_file(root.resolve_path(c.read_required<std::string>("config_file")));
+    };
     const config::ConfigNode base =
-        c.has("config_file") ? config::ConfigNode::load_file(root.resolve_path(c.read_required<std::string>("config_file")))
-        : c.has("config")    ? c.child("config")
-                             : config::ConfigNode::load_string("{}", root.file() + " (" + cs.name + " defaults)");
+        c.has("config_file") && c.has("config") ? config::ConfigNode::merged(file(), c.child("config"))
+        : c.has("config_file")                  ? file()
+        : c.has("config")                       ? c.child("config")
+                                                : config::ConfigNode::load_string("{}", root.file() + " (" + cs.name + " defaults)");
     cs.config = cs.entry->load(overrides.empty() ? base : apply_overrides(base, cs.name, overrides, &cs.overrides));
     spec.components.push_back(std::move(cs));
   }

@@ -386,6 +386,10 @@ std::vector<std::string> ConfigNode::keys() const {
 }
 
 void ConfigNode::reject_unknown_keys(std::initializer_list<std::string_view> known) const {
+  reject_unknown_keys(std::vector<std::string_view>(known));
+}
+
+void ConfigNode::reject_unknown_keys(const std::vector<std::string_view>& known) const {
   if (!node_.IsMap()) {
     fail("expected a map, got " + describe(node_));
   }

@@ -4,6 +4,8 @@
 
 #include <Eigen/Core>
 #include <string>
+#include <string_view>
+#include <vector>
 
 namespace mavstack::config {
 class ConfigNode;
@@ -71,9 +73,10 @@ struct EkfConfig {
   double pose_timeout_s{0.2};          // no accepted pose this long: degraded (s), > 0
 };
 
-/// Strict loader: unknown keys are errors; every key optional with the defaults above.
+/// Strict loader: unknown keys are errors; every key optional with the defaults above. `also_known`:
+/// keys of the layer around the filter (the estimator node's) that may sit beside the filter's.
 /// @throws config::ConfigError naming file, line and key path.
-EkfConfig load_ekf_config(const config::ConfigNode& node);
+EkfConfig load_ekf_config(const config::ConfigNode& node, const std::vector<std::string_view>& also_known = {});
 
 /// Loads `path` and reads its root with load_ekf_config. @throws config::ConfigError.
 EkfConfig load_ekf_file(const std::string& path);

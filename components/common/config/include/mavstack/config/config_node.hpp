@@ -103,6 +103,7 @@ class ConfigNode {
   /// @throws ConfigError at the first key not in `known` (at that key's own line), or at this
   /// node if it is not a map.
   void reject_unknown_keys(std::initializer_list<std::string_view> known) const;
+  void reject_unknown_keys(const std::vector<std::string_view>& known) const;
   /// @throws ConfigError with path "<this>.key" unless `condition`; located at child `key` if
   /// present, else at this node.
   void check(bool condition, const std::string& key, const std::string& reason) const;
