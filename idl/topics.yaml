@@ -46,7 +46,15 @@ topics:
     rate_hz: 1000
     deadline_periods: 20
     from: estimator
-    to: position controller
+    to: position controller, rate loop
+  vehicle_state_decimated:
+    dds_name: mavstack/vehicle_state/decimated
+    type: mavstack::msg::VehicleState
+    qos: sensor
+    rate_hz: 50
+    deadline_periods: 5
+    from: estimator (the first state of each 20 ms of its stamps)
+    to: trajectory service, ground stations
   rate_thrust_command:
     dds_name: mavstack/rate_thrust_command
     type: mavstack::msg::RateThrustCommand

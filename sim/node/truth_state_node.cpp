@@ -1,6 +1,7 @@
 #include "truth_state_node.hpp"
 
 #include "mavstack/config/config_node.hpp"
+#include "mavstack/dds/decimated_writer.hpp"
 #include "mavstack/dds/endpoint.hpp"
 #include "mavstack/msg/sensors.h"
 #include "mavstack/msg/state.h"
@@ -16,6 +17,7 @@ class TruthStateNode : public runtime::Component {
  public:
   explicit TruthStateNode(const runtime::ComponentContext& ctx)
       : writer_(ctx.participant, "vehicle_state"),
+        decimated_writer_(ctx.participant, "vehicle_state_decimated"),
         reader_(ctx.participant, "ground_truth", [this](const msg::GroundTruth& g, const dds::SampleInfo&) {
           msg::VehicleState s;
           s.header().stamp_ns(g.header().stamp_ns());
@@ -27,10 +29,12 @@ class TruthStateNode : public runtime::Component {
           s.a_W(g.a_W());
           s.status_flags(msg::STATE_OK);
           writer_.publish(s);
+          decimated_writer_.offer(s);
         }) {}
 
  private:
   dds::Writer<msg::VehicleState> writer_;
+  dds::DecimatedWriter<msg::VehicleState> decimated_writer_;  // reader thread only
   dds::Reader<msg::GroundTruth> reader_;
 };
 }  // namespace

@@ -300,6 +300,7 @@ TEST(ControlNodes, RateControllerCommandTriggerWaitsForStepZerosSampleAndRepeats
   imu.header().stamp_ns(0);
   imu.gyro_B({0.25, 0.0, 0.0});
   rig.imu_writer.publish(imu);
+  for (int resend = 0; resend < 50 && !rig.outputs.wait_for(1, 0.2); ++resend) rig.imu_writer.write(imu);
   ASSERT_TRUE(rig.outputs.wait_for(1, kTimeoutS));
   const msg::AngularAccelThrust first = rig.outputs.items()[0];
   EXPECT_EQ(first.header().stamp_ns(), 0u);

@@ -105,9 +105,18 @@ TEST(EstimatorNode, AnswersAResentImuSampleWithTheSameState) {
   ASSERT_TRUE(imu.wait_for_matched(1, 15.0));
   ASSERT_TRUE(pose.wait_for_matched(1, 15.0));
   ASSERT_TRUE(state.wait_for_matched(1, 15.0));
-  const auto wait_states = [&](std::size_t n) {
+  // The states answering `stamp`, in arrival order, once there are at least n.
+  const auto answers = [&](std::uint64_t stamp, std::size_t n) {
     std::unique_lock<std::mutex> lock(m);
-    return cv.wait_for(lock, std::chrono::seconds(5), [&] { return states.size() >= n; });
+    std::vector<msg::VehicleState> out;
+    cv.wait_for(lock, std::chrono::milliseconds(200), [&] {
+      out.clear();
+      for (const auto& st : states) {
+        if (st.header().stamp_ns() == stamp) out.push_back(st);
+      }
+      return out.size() >= n;
+    });
+    return out;
   };
   const auto send_pose = [&](std::uint64_t t, double z) {
     msg::PoseMeasurement pm;
@@ -116,7 +125,8 @@ TEST(EstimatorNode, AnswersAResentImuSampleWithTheSameState) {
     pm.q_WB({1.0, 0.0, 0.0, 0.0});
     pose.publish(pm);
   };
-  // Lockstep by hand, at rest at 1 m: each sample waits for its state; a pose every 50 ms, after the state.
+  // Lockstep by hand, at rest at 1 m, as the plant does it: each sample waits for its state (sent again
+  // while the node's side of the match may still be missing); a pose every 50 ms, after the state.
   msg::ImuSample s;
   s.accel_B({0.0, 0.0, 9.81});
   std::uint64_t t = 0;
@@ -124,7 +134,12 @@ TEST(EstimatorNode, AnswersAResentImuSampleWithTheSameState) {
     t = static_cast<std::uint64_t>(k) * 1'000'000ull;
     s.header().stamp_ns(t);
     imu.publish(s);
-    ASSERT_TRUE(wait_states(static_cast<std::size_t>(k))) << "no state for step " << k;
+    bool answered = !answers(t, 1).empty();
+    for (int resend = 0; resend < 50 && !answered; ++resend) {
+      imu.write(s);
+      answered = !answers(t, 1).empty();
+    }
+    ASSERT_TRUE(answered) << "no state for step " << k;
     if (t % 50'000'000ull == 0) send_pose(t, 1.0);
   }
   {
@@ -135,24 +150,24 @@ TEST(EstimatorNode, AnswersAResentImuSampleWithTheSameState) {
   t += 1'000'000ull;
   s.header().stamp_ns(t);
   imu.publish(s);
-  ASSERT_TRUE(wait_states(1501));
+  ASSERT_EQ(answers(t, 1).size(), 1u);
   send_pose(t, 1.05);
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   imu.write(s);
-  ASSERT_TRUE(wait_states(1502)) << "no answer to the re-sent sample";
+  const std::vector<msg::VehicleState> both = answers(t, 2);
+  ASSERT_EQ(both.size(), 2u) << "no answer to the re-sent sample";
   // The next step carries the pose: the filter did take it in.
   s.header().stamp_ns(t + 1'000'000ull);
   imu.publish(s);
-  ASSERT_TRUE(wait_states(1503));
-  std::lock_guard<std::mutex> lock(m);
-  const msg::VehicleState& first = states[1500];
-  const msg::VehicleState& again = states[1501];
-  EXPECT_EQ(again.header().stamp_ns(), t);
+  const std::vector<msg::VehicleState> next = answers(t + 1'000'000ull, 1);
+  ASSERT_EQ(next.size(), 1u);
+  const msg::VehicleState& first = both[0];
+  const msg::VehicleState& again = both[1];
   EXPECT_EQ(again.header().seq(), first.header().seq());
   EXPECT_EQ(again.p_W(), first.p_W());
   EXPECT_EQ(again.v_W(), first.v_W());
   EXPECT_EQ(again.q_WB(), first.q_WB());
-  EXPECT_GT(states[1502].p_W()[2] - first.p_W()[2], 1e-4) << "the pose was not fused";
+  EXPECT_GT(next[0].p_W()[2] - first.p_W()[2], 1e-4) << "the pose was not fused";
 }
 }  // namespace
 }  // namespace mavstack

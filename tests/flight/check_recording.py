@@ -19,7 +19,7 @@ RELIABLE = {"mavstack/trajectory", "mavstack/trajectory_request", "mavstack/traj
 PERIODIC = {"mavstack/imu": 1000, "mavstack/rotor_speeds": 1000, "mavstack/ground_truth": 1000,
             "mavstack/vehicle_state": 1000, "mavstack/controller_reference": 1000,
             "mavstack/rate_thrust_command": 1000, "mavstack/angular_accel_thrust": 1000,
-            "mavstack/rotor_command": 1000, "mavstack/pose": 20}
+            "mavstack/rotor_command": 1000, "mavstack/pose": 20, "mavstack/vehicle_state/decimated": 50}
 
 
 def main():

@@ -7,6 +7,7 @@
 
 #include "estimation_conversions.hpp"
 #include "mavstack/config/config_node.hpp"
+#include "mavstack/dds/decimated_writer.hpp"
 #include "mavstack/dds/endpoint.hpp"
 #include "mavstack/common/log.hpp"
 #include "mavstack/estimation/ekf.hpp"
@@ -27,6 +28,7 @@ class EstimationNode : public runtime::Component {
       : name_(ctx.instance_name),
         core_(config.ekf),
         state_writer_(ctx.participant, "vehicle_state"),
+        decimated_writer_(ctx.participant, "vehicle_state_decimated"),
         reset_reader_(ctx.participant, "reset_request", [this](const msg::ResetRequest& r, const dds::SampleInfo&) {
           const std::string target = r.component_name().to_string();
           if (!target.empty() && target != name_) return;
@@ -57,6 +59,7 @@ class EstimationNode : public runtime::Component {
             state_writer_.write(last_state_);  // same sample, same number
           } else {
             state_writer_.publish(last_state_);
+            decimated_writer_.offer(last_state_);  // after the loop's own state: not in its latency
           }
           std::lock_guard<std::mutex> lock(mutex_);
           published_imu_stamp_ns_ = input.stamp_ns;
@@ -111,6 +114,7 @@ class EstimationNode : public runtime::Component {
   std::optional<std::uint64_t> published_imu_stamp_ns_;  // of the newest state published
   msg::VehicleState last_state_;                          // that state
   dds::Writer<msg::VehicleState> state_writer_;
+  dds::DecimatedWriter<msg::VehicleState> decimated_writer_;  // imu thread only
   dds::Reader<msg::ResetRequest> reset_reader_;
   dds::Reader<msg::PoseMeasurement> pose_reader_;  // readers last: destroyed first
   dds::Reader<msg::ImuSample> imu_reader_;

@@ -20,7 +20,8 @@ EstimationNodeConfig load_estimation_node_config(const config::ConfigNode& node)
 /// Component "estimator": DDS wrapper around PoseImuEkf (Sec. II-A).
 ///   reads:  imu (msg::ImuSample), pose (msg::PoseMeasurement, stamped with the time it was valid),
 ///           reset_request (msg::ResetRequest: for this instance's name or for all)
-///   writes: vehicle_state (msg::VehicleState) once per IMU sample, stamped with it
+///   writes: vehicle_state (msg::VehicleState) once per IMU sample, stamped with it, and
+///           vehicle_state_decimated: the first of them in each 20 ms of the stamps (slow readers)
 /// The IMU reader propagates and publishes; the pose reader fuses (delayed poses at their own stamps);
 /// both call the core under one mutex.
 std::unique_ptr<runtime::Component> make_estimation_node(const runtime::ComponentContext& context,

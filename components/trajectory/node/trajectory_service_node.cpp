@@ -22,7 +22,9 @@ class TrajectoryServiceNode : public runtime::Component {
         config_(config),
         trajectory_writer_(ctx.participant, "trajectory"),
         reply_writer_(ctx.participant, "trajectory_reply"),
-        state_reader_(ctx.participant, "vehicle_state",
+        // The state only answers requests (where from, and now): 50 Hz is plenty, and 1 kHz would wake
+        // this process at every sample of the loop.
+        state_reader_(ctx.participant, "vehicle_state_decimated",
                       [this](const msg::VehicleState& s, const dds::SampleInfo&) { on_state(s); }),
         request_reader_(ctx.participant, "trajectory_request",
                         [this](const msg::TrajectoryRequest& r, const dds::SampleInfo&) { on_request(r); }) {}

@@ -6,7 +6,7 @@
 
 namespace mavstack::trajectory {
 /// Component "trajectory_service": plans requested trajectories (Sec. IV).
-///   reads:  trajectory_request (msg::TrajectoryRequest), vehicle_state (msg::VehicleState: time, position)
+///   reads:  trajectory_request (msg::TrajectoryRequest), vehicle_state_decimated (msg::VehicleState: time, position)
 ///   writes: trajectory (msg::Trajectory, latched), trajectory_reply (msg::TrajectoryReply)
 /// Every request gets a reply echoing its request_id. An accepted one is published with a new id, starting
 /// at the newest stamp seen (vehicle state or request); a rejected one changes nothing: the active
