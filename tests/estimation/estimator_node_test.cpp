@@ -18,14 +18,18 @@
 
 namespace mavstack {
 namespace {
+dds::Participant sensors_on(int domain) {
+  dds::ParticipantOptions o;
+  o.domain_id = domain;
+  o.name = "sensors";
+  return dds::Participant(o);
+}
+
 TEST(EstimatorNode, InitializesAndResetsOnRequest) {
   const std::string yaml = "process: {name: est, domain_id: 77}\ncomponents:\n  - {name: ekf, type: estimator}\n";
   test::HostedProcess host(yaml);
 
-  dds::ParticipantOptions o;
-  o.domain_id = 77;
-  o.name = "sensors";
-  dds::Participant p(o);
+  dds::Participant p = sensors_on(77);
   dds::Writer<msg::ImuSample> imu(p, "imu");
   dds::Writer<msg::PoseMeasurement> pose(p, "pose");
   dds::Writer<msg::ResetRequest> reset(p, "reset_request");
@@ -88,10 +92,7 @@ TEST(EstimatorNode, InitializesAndResetsOnRequest) {
 // first published for it, also when a pose fused since then has changed the filter.
 TEST(EstimatorNode, AnswersAResentImuSampleWithTheSameState) {
   test::HostedProcess host("process: {name: est2, domain_id: 79}\ncomponents:\n  - {name: ekf, type: estimator}\n");
-  dds::ParticipantOptions o;
-  o.domain_id = 79;
-  o.name = "sensors";
-  dds::Participant p(o);
+  dds::Participant p = sensors_on(79);
   dds::Writer<msg::ImuSample> imu(p, "imu");
   dds::Writer<msg::PoseMeasurement> pose(p, "pose");
   std::mutex m;
