@@ -10,15 +10,20 @@ sample, and its IMU and pose readers get the plant's samples in write order; rat
 state of the step). The plant starts its clock once the stack's readers, not the recorder's in their
 place, have matched. A re-sent step is answered with the same state and the same answer as before.
 
-The one exception is a lockstep timeout: when a step goes unanswered for lockstep_retries re-sends, the
-plant steps on with the last command, and the flights part. If a run reports one, the check falls back to
-closeness: ground truth within 0.5 mm, the estimate within 1 cm (0.5 mm at 99 % of the stamps from the
+Three things make the flights part, each a reaction to the wall clock that lockstep cannot hide; a run
+with one is told apart (plant's log, recording) and the check then falls back to closeness:
+  - a lockstep timeout: a step unanswered for lockstep_retries re-sends, the plant steps on;
+  - a rate-loop fallback: at the second re-send the rate loop answers with what it has;
+  - a trajectory taken up late: it reached the controller after its start (the runner's view of simulated
+    time lags, so it can send a request later than it thinks).
+Closeness: ground truth within 0.5 mm, the estimate within 1 cm (0.5 mm at 99 % of the stamps from the
 first phase on), the reference within 1e-6 m, and each phase's RMS within 2 %.
 
 check_same_lockstep.py MAV SCENARIO DOMAIN OUT_DIR DEPLOY_A DEPLOY_B"""
 import json
 import os
 import re
+import struct
 import subprocess
 import sys
 
@@ -47,6 +52,31 @@ TOLERANCE = {"mavstack/ground_truth": (5e-4, False, 5e-4), "mavstack/vehicle_sta
 IDENTICAL = {topic: (0.0, False, 0.0) for topic in TOLERANCE}
 
 
+def departures(path):
+    """What in this recording is known to make a lockstep flight part from another: rate-loop fallback
+    answers, trajectories taken up after their start."""
+    starts, first_flown, reference_stamps, fallbacks = {}, {}, [], 0
+    for topic, _, _, data in mcap_messages.messages(path):
+        if topic == "mavstack/trajectory":  # header, trajectory_id, request_id, start_time_ns
+            trajectory_id, _, start = struct.unpack_from("<QQQ", data, 4 + 24)
+            starts[trajectory_id] = start
+        elif topic == "mavstack/controller_reference":  # header, trajectory_id (0: hover)
+            stamp, trajectory_id = mcap_messages.header(data)[0], struct.unpack_from("<Q", data, 4 + 24)[0]
+            reference_stamps.append(stamp)
+            if trajectory_id and stamp < first_flown.get(trajectory_id, float("inf")):
+                first_flown[trajectory_id] = stamp
+        elif topic == "mavstack/angular_accel_thrust":  # header, w_dot[3], thrust, status_flags
+            fallbacks += struct.unpack_from("<I", data, 4 + 56)[0] & 1  # CONTROL_FALLBACK
+    out = [f"{fallbacks} rate-loop fallback answers"] if fallbacks else []
+    reference_stamps.sort()
+    for trajectory_id, start in sorted(starts.items()):
+        due = next((t for t in reference_stamps if t >= start), None)  # the first reference that should fly it
+        if trajectory_id in first_flown and due is not None and first_flown[trajectory_id] > due:
+            out.append(f"trajectory {trajectory_id} taken up at {first_flown[trajectory_id] * 1e-9:.3f} s, "
+                       f"after its start {start * 1e-9:.3f} s")
+    return out
+
+
 def lockstep_timeouts(stderr):
     """The plant's own count, from the line it logs when it stops (None if it logged none)."""
     found = re.findall(r"\[plant\] stopped at .* (\d+) lockstep timeouts", stderr)
@@ -56,7 +86,7 @@ def lockstep_timeouts(stderr):
 def main():
     mav, scenario, domain, out_dir, deploy_a, deploy_b = sys.argv[1:7]
     os.makedirs(out_dir, exist_ok=True)
-    recs, results, phases, timeouts = [], [], [], []
+    recs, results, phases, timeouts, parted = [], [], [], [], []
     for i, deploy in enumerate((deploy_a, deploy_b)):
         rec = os.path.join(out_dir, f"same_lockstep_{i}.mcap")
         run = subprocess.run([mav, "fly", scenario, "--deploy", deploy, "--domain", str(int(domain) + i), "--record", rec,
@@ -73,6 +103,9 @@ def main():
             print(run.stderr[-2000:])
             print(f"FAIL: the plant of {deploy} did not log its lockstep timeouts")
             return 1
+        parted += [f"{os.path.basename(deploy)}: {d}" for d in departures(rec)]
+        if timeouts[-1]:
+            parted.append(f"{os.path.basename(deploy)}: {timeouts[-1]} lockstep timeouts")
         rec_positions, rec_phases = positions(rec)
         recs.append(rec_positions)
         phases.append(rec_phases)
@@ -86,9 +119,9 @@ def main():
         results.append(json.loads(rep.stdout))
         print(f"{os.path.basename(deploy)}: {timeouts[-1]} lockstep timeouts, " +
               ", ".join(f"{p['name']} rms {p['rms_m']:.6f} m" for p in results[-1]["phases"]))
-    identical = not any(timeouts)
-    print("no lockstep timeout: the flights must be identical" if identical else
-          "a lockstep timeout: the flights need only be close")
+    identical = not parted
+    print("no timeout, fallback or late trajectory: the flights must be identical" if identical else
+          "the flights need only be close: " + "; ".join(parted))
     failed = 0
     ok = phases[0] == phases[1] and len(phases[0]) == len(results[0]["phases"])
     print(f"{'ok  ' if ok else 'FAIL'} phase windows: {phases[0]} / {phases[1]}")
@@ -105,6 +138,9 @@ def main():
         print(f"{'ok  ' if ok else 'FAIL'} {topic}: {len(common)} common stamps of {len(a)} / {len(b)}"
               f"{' from the first phase' if from_first_phase else ''}, largest difference {worst:.3g} m (<= {tolerance}), "
               f"99 % within {p99:.3g} m (<= {tolerance_99}), {sum(d == 0 for d in diffs)} identical")
+        if not ok:  # where the flights part: the clue to a cause this check does not know yet
+            parting = next((t for t in common if a[t] != b[t]), None)
+            print(f"     first stamp that differs: {parting * 1e-9 if parting is not None else None} s")
         failed += not ok
     for pa, pb in zip(results[0]["phases"], results[1]["phases"]):
         ok = abs(pa["rms_m"] - pb["rms_m"]) <= (0.0 if identical else 0.02) * max(pa["rms_m"], pb["rms_m"])
