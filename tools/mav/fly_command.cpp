@@ -426,6 +426,20 @@ int run_fly(const std::vector<std::string>& in, const std::atomic<bool>& stop) {
     }
   }
   if (rec) {
+    // The recorder reads over UDP and can trail this runner's own reader: let it catch up with the end of
+    // the last window (ground truth is 1 kHz from t = 0), plus 50 ms for the other topics' samples of the
+    // last steps, so that every phase is whole in the recording (mav report computes its RMS from it).
+    const std::uint64_t want = next_start / 1'000'000ull + 50;
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+    const auto truth_recorded = [&] {
+      for (const auto& c : rec->counts()) {
+        if (c.topic == "ground_truth") return c.messages;
+      }
+      return std::uint64_t{0};
+    };
+    while (truth_recorded() < want && std::chrono::steady_clock::now() < until && kill(launcher, 0) == 0) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
     rec->stop();
     std::uint64_t total = 0;
     for (const auto& c : rec->counts()) total += c.messages;
