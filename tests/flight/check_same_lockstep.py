@@ -20,6 +20,7 @@ Closeness: ground truth within 0.5 mm, the estimate within 1 cm (0.5 mm at 99 % 
 first phase on), the reference within 1e-6 m, and each phase's RMS within 2 %.
 
 check_same_lockstep.py MAV SCENARIO DOMAIN OUT_DIR DEPLOY_A DEPLOY_B"""
+import bisect
 import json
 import os
 import re
@@ -70,8 +71,8 @@ def departures(path):
     out = [f"{fallbacks} rate-loop fallback answers"] if fallbacks else []
     reference_stamps.sort()
     for trajectory_id, start in sorted(starts.items()):
-        due = next((t for t in reference_stamps if t >= start), None)  # the first reference that should fly it
-        if trajectory_id in first_flown and due is not None and first_flown[trajectory_id] > due:
+        i = bisect.bisect_left(reference_stamps, start)  # the first reference that should fly it
+        if trajectory_id in first_flown and i < len(reference_stamps) and first_flown[trajectory_id] > reference_stamps[i]:
             out.append(f"trajectory {trajectory_id} taken up at {first_flown[trajectory_id] * 1e-9:.3f} s, "
                        f"after its start {start * 1e-9:.3f} s")
     return out

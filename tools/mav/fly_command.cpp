@@ -427,9 +427,10 @@ int run_fly(const std::vector<std::string>& in, const std::atomic<bool>& stop) {
   }
   if (rec) {
     // The recorder reads over UDP and can trail this runner's own reader: let it catch up with the end of
-    // the last window (ground truth is 1 kHz from t = 0), plus 50 ms for the other topics' samples of the
-    // last steps, so that every phase is whole in the recording (mav report computes its RMS from it).
-    const std::uint64_t want = next_start / 1'000'000ull + 50;
+    // the last window (ground truth at its nominal rate from t = 0), plus 50 ms for the other topics'
+    // samples of the last steps, so that every phase is whole in the recording (mav report's RMS).
+    const double truth_hz = dds::TopicCatalog::builtin().get("ground_truth").rate_hz;
+    const auto want = static_cast<std::uint64_t>((static_cast<double>(next_start) * 1e-9 + 0.05) * truth_hz);
     const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(5);
     const auto truth_recorded = [&] {
       for (const auto& c : rec->counts()) {
