@@ -5,12 +5,13 @@ latency_chain_bench.py [--bin DIR] [--scenario FILE] [--out DIR] [--repeat N]
 
 In this order, on this machine: a bare Fast DDS hop (hop_latency_bench) and a bare Fast DDS ring of five
 processes shaped like the chain (hop_latency_bench --chain 5), once with normal scheduling and once pinned
-and prioritized as deploy/deployments/sim_multi_process_rt.yaml places the chain's processes; then the
+and prioritized as each of deploy/deployments/sim_multi_process_rt.yaml and sim_multi_process_rt1.yaml
+places the chain's processes; then the
 serial-chain scenario (deploy/scenarios/latency_serial.yaml: plant IMU -> estimator -> controller -> rate
 loop -> allocator -> plant at 1 kHz on the wall clock) in each deployment, recorded, then each once more
 without the recorder (an observer that costs the chain a UDP send per sample); then the bare hop and the
-rings again. Per hop and end to end (p50/p99/max) from `mav report --json`, the loop back into the plant
-from the plant's own measurement (its log line), and the stack's CPU per simulated second from `mav fly`.
+rings again. Per hop and end to end (p50/p99/max) from `mav report --json`, each DDS hop's reception latency
+and the loop back into the plant from the processes' own measurements (their log lines), and the stack's CPU per simulated second from `mav fly`.
 Prints a Markdown report for docs/BENCHMARKS.md. Nothing here is asserted: it is a benchmark, run on an
 idle machine.
 """
@@ -24,12 +25,17 @@ import sys
 import yaml
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-DEPLOYMENTS = ["sim_multi_process", "sim_multi_process_rt", "sim_composed", "sim_composed_rt"]
+DEPLOYMENTS = ["sim_multi_process", "sim_multi_process_rt", "sim_multi_process_rt1", "sim_composed", "sim_composed_rt"]
 CHAIN_HOPS = 4  # imu -> vehicle_state -> rate_thrust_command -> angular_accel_thrust -> rotor_command
 # The ring's stages in the chain's order: the process file each deployment entry names -> stage.
 RING_STAGES = {"plant": 0, "estimator": 1, "position_controller": 2, "rate_controller": 3, "allocator": 4}
 # Which ring each multi-process deployment is compared with (composed has no hop to compare).
-RING_OF = {"sim_multi_process": "normal", "sim_multi_process_rt": "rt"}
+RING_OF = {"sim_multi_process": "normal", "sim_multi_process_rt": "rt", "sim_multi_process_rt1": "rt1"}
+# The chain's DDS hops as the receiving process logs them when it stops (runtime's reception latency line):
+# the reader's reception time minus the writer's publish time, measured with or without a recorder.
+RECEPTIONS = [("estimator", "mavstack/imu"), ("position_controller", "mavstack/vehicle_state"),
+              ("rate_controller", "mavstack/rate_thrust_command"), ("allocator", "mavstack/angular_accel_thrust"),
+              ("plant", "mavstack/rotor_command")]
 
 
 def ring_placement(deployment):
@@ -67,8 +73,19 @@ def bare_ring(bench, domain, placement=None):
     return {"e2e": rows["4"], "loop": rows["0 (back)"]}
 
 
-def rings(bench, domain, rt_placement):
-    return {"normal": bare_ring(bench, domain), "rt": bare_ring(bench, domain + 1, rt_placement)}
+def rings(bench, domain, placements):
+    """One bare ring per RING_OF entry, placed like its deployment (None: normal scheduling, unpinned)."""
+    return {name: bare_ring(bench, domain + i, placements[name]) for i, name in enumerate(placements)}
+
+
+def receptions(stderr):
+    """{(process, topic): {p50, p99, max, count}} from the processes' reception latency log lines."""
+    out = {}
+    for m in re.finditer(r"\[(\w+)\] reception latency p50/p99/max us \(samples\): (.*)", stderr):
+        for cell in re.finditer(r"(\S+) ([\d.]+)/([\d.]+)/([\d.]+) \((\d+)\)", m.group(2)):
+            out[(m.group(1), cell.group(1))] = {"p50": float(cell.group(2)), "p99": float(cell.group(3)),
+                                                "max": float(cell.group(4)), "count": int(cell.group(5))}
+    return out
 
 
 def mean_ring(a, b):
@@ -104,6 +121,7 @@ def fly(mav, scenario, deployment, domain, out_dir, record):
         "hops": hops,
         "loop": {"count": int(loop.group(1)), "p50": float(loop.group(2)), "p99": float(loop.group(3)),
                  "max": float(loop.group(4))} if loop else None,
+        "receptions": receptions(run.stderr),
         "cpu_ms": float(cpu.group(1)) if cpu else float("nan"),
         "fifo": fifo,
     }
@@ -111,11 +129,11 @@ def fly(mav, scenario, deployment, domain, out_dir, record):
 
 def measure(mav, bench, scenario, out_dir):
     """One repetition: bare hop and rings, every deployment recorded then unrecorded, bare hop and rings again."""
-    rt_placement = ring_placement("sim_multi_process_rt")
-    before, rings_before = bare_hop(bench, 210), rings(bench, 220, rt_placement)
+    placements = {name: None if name == "normal" else ring_placement(d) for d, name in RING_OF.items()}
+    before, rings_before = bare_hop(bench, 210), rings(bench, 220, placements)
     flights = {d: fly(mav, scenario, d, 200 + i, out_dir, True) for i, d in enumerate(DEPLOYMENTS)}
     unrecorded = {d: fly(mav, scenario, d, 200 + i, out_dir, False) for i, d in enumerate(DEPLOYMENTS)}
-    after, rings_after = bare_hop(bench, 214), rings(bench, 222, rt_placement)
+    after, rings_after = bare_hop(bench, 214), rings(bench, 224, placements)
     bare = {k: (before[k] + after[k]) / 2 for k in ("p50", "p99", "max")}
     ring = {name: mean_ring(rings_before[name], rings_after[name]) for name in rings_before}
     return before, after, bare, flights, unrecorded, ring
@@ -151,6 +169,16 @@ def print_table(before, after, bare, flights, unrecorded, ring):
           " | ".join(fmt(flights[d]["loop"]) if flights[d]["loop"] else "-" for d in names) + " |")
     print("| without the recorder: loop imu -> plant | " +
           " | ".join(fmt(unrecorded[d]["loop"]) if unrecorded[d]["loop"] else "-" for d in names) + " |")
+    for process, topic in RECEPTIONS:
+        for label, runs in (("", flights), ("without the recorder: ", unrecorded)):
+            print(f"| {label}DDS hop {topic.split('/')[-1]} -> {process} (reception) | " + " | ".join(
+                fmt(runs[d]["receptions"][(process, topic)]) if (process, topic) in runs[d]["receptions"] else "-"
+                for d in names) + " |")
+    print("| without the recorder: sum of the 5 DDS hops' p50 / loop p50 (the rest: the components' work) | " +
+          " | ".join(f"{sum(unrecorded[d]['receptions'][k]['p50'] for k in RECEPTIONS):.0f} / "
+                     f"{unrecorded[d]['loop']['p50']:.0f}"
+                     if unrecorded[d]["loop"] and all(k in unrecorded[d]["receptions"] for k in RECEPTIONS) else "-"
+                     for d in names) + " |")
     print(f"| bare Fast DDS hop (before {before['p50']:.1f} / {before['p99']:.1f}, after {after['p50']:.1f} / "
           f"{after['p99']:.1f}; mean) | {bare['p50']:.1f} / {bare['p99']:.1f} | |")
     for part, label in (("e2e", "to stage 4"), ("loop", "back to stage 0")):

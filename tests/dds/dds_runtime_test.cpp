@@ -2,7 +2,10 @@
 // joiner, loud QoS mismatch reports. Each test uses its own domain id (tests run in parallel).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
+#include <memory>
 #include <chrono>
 #include <condition_variable>
 #include <mutex>
@@ -258,6 +261,62 @@ TEST(Composition, LocalReadersAreCalledInTheWritersThreadOnce) {
       EXPECT_GT(local[i].second, local[i - 1].second);
     }
   }
+}
+
+// Each reader's reception latency is what its callback sees (reception minus source timestamp) over the
+// samples from another participant; same-participant deliveries are not counted; a destroyed reader is gone.
+TEST(Endpoints, ReceptionLatencyCountsTheSamplesFromOtherParticipants) {
+  dds::Participant composed = make_participant(193, "composed");
+  dds::Participant remote = make_participant(193, "remote");
+  dds::Writer<msg::ImuSample> writer(composed, "imu");
+  std::mutex m;
+  std::vector<std::uint64_t> far;  // reception - source, ns, as the remote callback saw them
+  std::atomic<int> local_count{0};
+  dds::Reader<msg::ImuSample> local_reader(composed, "imu",
+                                           [&](const msg::ImuSample&, const dds::SampleInfo&) { ++local_count; });
+  auto remote_reader = std::make_unique<dds::Reader<msg::ImuSample>>(
+      remote, "imu", [&](const msg::ImuSample&, const dds::SampleInfo& i) {
+        std::lock_guard<std::mutex> lock(m);
+        far.push_back(i.reception_timestamp_ns - i.source_timestamp_ns);
+      });
+  ASSERT_TRUE(writer.wait_for_matched(2, kMatchTimeoutS));
+  ASSERT_TRUE(remote_reader->wait_for_matched(1, kMatchTimeoutS));
+  constexpr int kCount = 200;
+  for (int i = 0; i < kCount; ++i) {
+    msg::ImuSample s;
+    writer.publish(s);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  ASSERT_TRUE(wait_until([&] { std::lock_guard<std::mutex> l(m); return far.size() >= kCount; }, kMatchTimeoutS));
+  EXPECT_EQ(local_count.load(), kCount);
+
+  const std::vector<dds::ReceptionLatency> local = composed.reception_latencies();
+  ASSERT_EQ(local.size(), 1u);
+  EXPECT_EQ(local[0].topic, "mavstack/imu");
+  EXPECT_EQ(local[0].count, 0u) << "delivered in the writer's thread, not through DDS";
+
+  const std::vector<dds::ReceptionLatency> got = remote.reception_latencies();
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_EQ(got[0].topic, "mavstack/imu");
+  std::vector<std::uint64_t> sorted;
+  {
+    std::lock_guard<std::mutex> lock(m);
+    sorted = far;
+  }
+  std::sort(sorted.begin(), sorted.end());
+  ASSERT_EQ(got[0].count, sorted.size());
+  EXPECT_EQ(got[0].max_ns, sorted.back());
+  // Nearest rank, reported as the upper edge of its 1-us bin (never above the maximum); past the
+  // histogram's 5 ms range, the maximum.
+  const auto rank = [&](double q) { return sorted[static_cast<std::size_t>(std::ceil(q * sorted.size())) - 1]; };
+  for (const auto& [q, value] : {std::pair{0.50, got[0].p50_ns}, std::pair{0.99, got[0].p99_ns}}) {
+    const std::uint64_t edge =
+        rank(q) >= 5'000'000 ? sorted.back() : std::min((rank(q) / 1000 + 1) * 1000, sorted.back());
+    EXPECT_EQ(value, edge) << "q = " << q;
+  }
+
+  remote_reader.reset();
+  EXPECT_TRUE(remote.reception_latencies().empty());
 }
 
 // A chain composed in one participant (a -> b -> c) runs as nested calls: the last stage has answered

@@ -36,6 +36,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "mavstack/common/latency_stats.hpp"
 #include "mavstack/common/log.hpp"
 #include "mavstack/dds/deadline_monitor.hpp"
 #include "mavstack/dds/endpoint.hpp"
@@ -197,6 +198,7 @@ struct Participant::Impl : public fdds::DomainParticipantListener {
   std::vector<QosProblem> problems;
   std::map<std::string, std::shared_ptr<LocalRoute>> routes;      // by DDS topic name + QoS profile
   DeadlineMonitor deadlines;                                      // the endpoints' deadlines
+  std::set<detail::ReaderCore::Impl*> readers;                         // guarded by mutex
 
   std::shared_ptr<LocalRoute> route_for(const std::string& dds_name, const std::string& profile) {
     std::lock_guard<std::mutex> lock(mutex);
@@ -521,6 +523,8 @@ struct ReaderCore::Impl : public fdds::DataReaderListener {
   std::shared_ptr<LocalRoute> route;                                 // null: DDS only
   frtps::rtps::GuidPrefix_t own_prefix;                              // this participant's
   MatchState state;
+  mutable std::mutex latency_mutex;      // a leaf lock: taken under sink->mutex or the participant's
+  LatencyHistogram latency{5'000'000};  // DDS deliveries only
 
   void accept(const void* sample, const SampleInfo& sample_info) {  // sink->mutex held
     ++state.samples;
@@ -536,7 +540,12 @@ struct ReaderCore::Impl : public fdds::DataReaderListener {
       const frtps::rtps::GUID_t& writer = si.sample_identity.writer_guid();
       // Delivered in-process already; only this participant's writers can be on its route.
       if (route && writer.guidPrefix == own_prefix && route->has_writer(writer)) continue;
-      accept(buffer, SampleInfo{to_ns(si.source_timestamp), to_ns(si.reception_timestamp)});
+      const SampleInfo stamps{to_ns(si.source_timestamp), to_ns(si.reception_timestamp)};
+      if (stamps.reception_timestamp_ns >= stamps.source_timestamp_ns) {
+        std::lock_guard<std::mutex> l(latency_mutex);
+        latency.add(stamps.reception_timestamp_ns - stamps.source_timestamp_ns);
+      }
+      accept(buffer, stamps);
     }
   }
   void on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus& s) override {
@@ -583,9 +592,15 @@ ReaderCore::ReaderCore(Participant& participant, std::string_view topic_key, con
     r.route = r.participant->route_for(r.dds_name, r.profile);
     r.route->edit([&](LocalRoute::Members& m) { m.sinks.push_back(r.sink); });
   }
+  std::lock_guard<std::mutex> lock(r.participant->mutex);
+  r.participant->readers.insert(&r);
 }
 
 ReaderCore::~ReaderCore() {
+  {
+    std::lock_guard<std::mutex> lock(impl_->participant->mutex);
+    impl_->participant->readers.erase(impl_.get());
+  }
   if (impl_->route) {
     impl_->route->edit([&](LocalRoute::Members& m) {
       m.sinks.erase(std::remove(m.sinks.begin(), m.sinks.end(), impl_->sink), m.sinks.end());
@@ -606,4 +621,16 @@ const TopicInfo& ReaderCore::topic() const { return *impl_->info; }
 const std::string& ReaderCore::dds_name() const { return impl_->dds_name; }
 EndpointCounters ReaderCore::counters() const { return impl_->state.counters(); }
 }  // namespace detail
+
+std::vector<ReceptionLatency> Participant::reception_latencies() const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  std::vector<ReceptionLatency> out;
+  for (const detail::ReaderCore::Impl* r : impl_->readers) {
+    std::lock_guard<std::mutex> l(r->latency_mutex);
+    out.push_back({r->dds_name, r->latency.count(), r->latency.percentile_ns(0.50), r->latency.percentile_ns(0.99),
+                   r->latency.max_ns()});
+  }
+  std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.topic < b.topic; });
+  return out;
+}
 }  // namespace mavstack::dds

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -209,6 +210,20 @@ void publish_status(dds::Writer<msg::ComponentStatus>& writer, const ProcessSpec
 }
 }  // namespace
 
+// One line per process: what each DDS hop into it cost, with no recorder needed (docs/BENCHMARKS.md).
+static void log_reception_latencies(const std::string& name, const dds::Participant& participant) {
+  std::string line;
+  char cell[160];
+  for (const dds::ReceptionLatency& r : participant.reception_latencies()) {
+    if (r.count == 0) continue;
+    std::snprintf(cell, sizeof cell, "%s%s %.1f/%.1f/%.1f (%llu)", line.empty() ? "" : ", ", r.topic.c_str(),
+                  static_cast<double>(r.p50_ns) * 1e-3, static_cast<double>(r.p99_ns) * 1e-3,
+                  static_cast<double>(r.max_ns) * 1e-3, static_cast<unsigned long long>(r.count));
+    line += cell;
+  }
+  if (!line.empty()) log::info(name, "reception latency p50/p99/max us (samples): " + line);
+}
+
 void apply_scheduling(const std::string& name, const std::vector<int>& cpus, int realtime_priority) {
   // Before the participant: threads inherit policy and affinity, so DDS's receive threads get them too.
   if (!cpus.empty()) {
@@ -278,6 +293,7 @@ ProcessResult run_process(const ProcessSpec& spec, const std::atomic<bool>& stop
 
   ProcessResult result;
   for (auto it = components.rbegin(); it != components.rend(); ++it) (*it)->stop();
+  log_reception_latencies(spec.name, participant);
   for (std::size_t i = 0; i < components.size(); ++i) {
     ComponentHealth h = components[i]->health();
     publish_status(status, spec, spec.components[i], h);

@@ -27,6 +27,14 @@ struct TopicInfo;
 std::string describe_topic_qos(const TopicInfo& topic, const std::string& qos_file = {});
 
 /// A QoS incompatibility seen by one of this participant's endpoints, with both sides' settings.
+/// The transport latency one reader saw: DDS reception time minus the writer's source timestamp, over the
+/// samples that came through DDS from another participant (same-participant deliveries take no time).
+struct ReceptionLatency {
+  std::string topic;  // DDS topic name
+  std::uint64_t count{0};
+  std::uint64_t p50_ns{0}, p99_ns{0}, max_ns{0};  // 1-us bins: percentiles are bin upper edges
+};
+
 struct QosProblem {
   std::string topic;
   std::string policy;       // e.g. "RELIABILITY"
@@ -50,6 +58,8 @@ class Participant {
   int discovered_participants() const;
   /// Incompatible-QoS reports so far (also logged as errors when they happen).
   std::vector<QosProblem> qos_problems() const;
+  /// Every current reader's reception latency (readers with no sample from another participant too).
+  std::vector<ReceptionLatency> reception_latencies() const;
 
   struct Impl;
   Impl& impl() { return *impl_; }
