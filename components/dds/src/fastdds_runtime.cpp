@@ -198,7 +198,7 @@ struct Participant::Impl : public fdds::DomainParticipantListener {
   std::vector<QosProblem> problems;
   std::map<std::string, std::shared_ptr<LocalRoute>> routes;      // by DDS topic name + QoS profile
   DeadlineMonitor deadlines;                                      // the endpoints' deadlines
-  std::set<detail::ReaderCore::Impl*> readers;                         // guarded by mutex
+  std::set<detail::ReaderCore::Impl*> readers;                    // guarded by mutex
 
   std::shared_ptr<LocalRoute> route_for(const std::string& dds_name, const std::string& profile) {
     std::lock_guard<std::mutex> lock(mutex);

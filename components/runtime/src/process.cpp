@@ -208,10 +208,9 @@ void publish_status(dds::Writer<msg::ComponentStatus>& writer, const ProcessSpec
   }
   writer.publish(s);
 }
-}  // namespace
 
 // One line per process: what each DDS hop into it cost, with no recorder needed (docs/BENCHMARKS.md).
-static void log_reception_latencies(const std::string& name, const dds::Participant& participant) {
+void log_reception_latencies(const std::string& name, const dds::Participant& participant) {
   std::string line;
   char cell[160];
   for (const dds::ReceptionLatency& r : participant.reception_latencies()) {
@@ -223,6 +222,7 @@ static void log_reception_latencies(const std::string& name, const dds::Particip
   }
   if (!line.empty()) log::info(name, "reception latency p50/p99/max us (samples): " + line);
 }
+}  // namespace
 
 void apply_scheduling(const std::string& name, const std::vector<int>& cpus, int realtime_priority) {
   // Before the participant: threads inherit policy and affinity, so DDS's receive threads get them too.

@@ -26,7 +26,6 @@ int default_domain_id();
 struct TopicInfo;
 std::string describe_topic_qos(const TopicInfo& topic, const std::string& qos_file = {});
 
-/// A QoS incompatibility seen by one of this participant's endpoints, with both sides' settings.
 /// The transport latency one reader saw: DDS reception time minus the writer's source timestamp, over the
 /// samples that came through DDS from another participant (same-participant deliveries take no time).
 struct ReceptionLatency {
@@ -35,6 +34,7 @@ struct ReceptionLatency {
   std::uint64_t p50_ns{0}, p99_ns{0}, max_ns{0};  // 1-us bins: percentiles are bin upper edges
 };
 
+/// A QoS incompatibility seen by one of this participant's endpoints, with both sides' settings.
 struct QosProblem {
   std::string topic;
   std::string policy;       // e.g. "RELIABILITY"
