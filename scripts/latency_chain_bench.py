@@ -4,9 +4,10 @@
 latency_chain_bench.py [--bin DIR] [--scenario FILE] [--out DIR] [--repeat N]
 
 In this order, on this machine: a bare Fast DDS hop (hop_latency_bench) and a bare Fast DDS ring of five
-processes shaped like the chain (hop_latency_bench --chain 5), once with normal scheduling and once pinned
-and prioritized as each of deploy/deployments/sim_multi_process_rt.yaml and sim_multi_process_rt1.yaml
-places the chain's processes; then the serial-chain scenario (deploy/scenarios/latency_serial.yaml: plant
+processes shaped like the chain (hop_latency_bench --chain 5) and one shaped like the stack's dataflow
+(--shape control: the rate loop's stage also reads the plant's and the estimator's topics), each once with
+normal scheduling and once pinned and prioritized as each of deploy/deployments/sim_multi_process_rt.yaml
+and sim_multi_process_rt1.yaml places the chain's processes; then the serial-chain scenario (deploy/scenarios/latency_serial.yaml: plant
 IMU -> estimator -> controller -> rate loop -> allocator -> plant at 1 kHz on the wall clock) in each
 deployment, recorded, then each once more without the recorder (an observer that costs the chain a UDP send
 per sample); then the bare hop and the rings again. Per hop and end to end (p50/p99/max) from `mav report
@@ -57,9 +58,10 @@ def ring_placement(deployment):
     return cpus, priorities.pop()
 
 
-def bare_ring(bench, domain, placement=None):
-    """The bare ring's latency up to stage 4 (like end to end) and back to stage 0 (like the loop)."""
-    cmd = [bench, "--chain", "5", "--count", "3000", "--domain-base", str(domain)]
+def bare_ring(bench, domain, placement=None, shape="ring"):
+    """The bare ring's latency up to stage 4 (like end to end) and back to stage 0 (like the loop). Shape
+    "control": the stack's dataflow, where stage 3 (the rate loop) also reads stages 0 and 1."""
+    cmd = [bench, "--chain", "5", "--count", "3000", "--domain-base", str(domain), "--shape", shape]
     if placement:
         cmd += ["--cpus", ",".join(map(str, placement[0])), "--priority", str(placement[1])]
     out = subprocess.run(cmd, capture_output=True, text=True, timeout=300, check=True).stdout
@@ -73,9 +75,14 @@ def bare_ring(bench, domain, placement=None):
     return {"e2e": rows["4"], "loop": rows["0 (back)"]}
 
 
+SHAPES = ["ring", "control"]
+
+
 def rings(bench, domain, placements):
-    """One bare ring per RING_OF entry, placed like its deployment (None: normal scheduling, unpinned)."""
-    return {name: bare_ring(bench, domain + i, placements[name]) for i, name in enumerate(placements)}
+    """Per RING_OF entry a bare ring and a control-shaped one, placed like its deployment (None: normal
+    scheduling, unpinned): {(name, shape): ...}; domains domain .. domain + 2 * len(placements) - 1."""
+    keys = [(name, shape) for name in placements for shape in SHAPES]
+    return {k: bare_ring(bench, domain + i, placements[k[0]], k[1]) for i, k in enumerate(keys)}
 
 
 def receptions(stderr):
@@ -130,29 +137,32 @@ def fly(mav, scenario, deployment, domain, out_dir, record):
 def measure(mav, bench, scenario, out_dir):
     """One repetition: bare hop and rings, every deployment recorded then unrecorded, bare hop and rings again."""
     placements = {name: None if name == "normal" else ring_placement(d) for d, name in RING_OF.items()}
-    before, rings_before = bare_hop(bench, 210), rings(bench, 220, placements)
+    before, rings_before = bare_hop(bench, 210), rings(bench, 220, placements)  # 220-225
     flights = {d: fly(mav, scenario, d, 200 + i, out_dir, True) for i, d in enumerate(DEPLOYMENTS)}
     unrecorded = {d: fly(mav, scenario, d, 200 + i, out_dir, False) for i, d in enumerate(DEPLOYMENTS)}
-    after, rings_after = bare_hop(bench, 214), rings(bench, 224, placements)
+    after, rings_after = bare_hop(bench, 214), rings(bench, 226, placements)  # 226-231
     bare = {k: (before[k] + after[k]) / 2 for k in ("p50", "p99", "max")}
     ring = {name: mean_ring(rings_before[name], rings_after[name]) for name in rings_before}
     return before, after, bare, flights, unrecorded, ring
 
 
 def ratios(bare, flights, unrecorded, ring, d):
-    """Each (p50, p99) or None: against the bare ring shaped and scheduled like the deployment (end to end,
-    loop, unrecorded loop), then against n isolated bare hops (the same three)."""
+    """Each (p50, p99) or None: against the bare ring scheduled like the deployment (end to end, loop,
+    unrecorded loop), against the control-shaped one (the two loops), then against n isolated bare hops
+    (end to end and the two loops)."""
     e2e = flights[d]["hops"].get("end_to_end")
     loops = [flights[d]["loop"], unrecorded[d]["loop"]]
-    r = ring.get(RING_OF.get(d))
+    r, rc = ring.get((RING_OF.get(d), "ring")), ring.get((RING_OF.get(d), "control"))
     div = lambda a, b: (a["p50"] / b["p50"], a["p99"] / b["p99"]) if a and b else None
     hops = lambda n: {"p50": n * bare["p50"], "p99": n * bare["p99"]}
     out = [div(e2e, r and r["e2e"])] + [div(loop, r and r["loop"]) for loop in loops]
+    out += [div(loop, rc and rc["loop"]) for loop in loops]
     out += [div(e2e, hops(CHAIN_HOPS))] + [div(loop, hops(CHAIN_HOPS + 1)) for loop in loops]
     return out
 
 
 RATIO_LABELS = ["end to end / bare ring to stage 4", "loop / bare ring", "without the recorder: loop / bare ring",
+                "loop / bare control-shaped ring", "without the recorder: loop / bare control-shaped ring",
                 "end to end / 4 isolated bare hops", "loop / 5 isolated bare hops",
                 "without the recorder: loop / 5 isolated bare hops"]
 
@@ -181,12 +191,14 @@ def print_table(before, after, bare, flights, unrecorded, ring):
                      for d in names) + " |")
     print(f"| bare Fast DDS hop (before {before['p50']:.1f} / {before['p99']:.1f}, after {after['p50']:.1f} / "
           f"{after['p99']:.1f}; mean) | {bare['p50']:.1f} / {bare['p99']:.1f} | |")
-    for part, label in (("e2e", "to stage 4"), ("loop", "back to stage 0")):
-        print(f"| bare ring {label}, shaped and scheduled like the deployment (mean of before and after) | " +
-              " | ".join(fmt(ring[RING_OF[d]][part]) if d in RING_OF else "-" for d in names) + " |")
-    print("| bare ring back to stage 0 / 5 isolated bare hops (p50 ; p99) | " + " | ".join(
-        f"{ring[RING_OF[d]]['loop']['p50'] / (5 * bare['p50']):.2f}x ; "
-        f"{ring[RING_OF[d]]['loop']['p99'] / (5 * bare['p99']):.2f}x" if d in RING_OF else "-" for d in names) + " |")
+    for shape, what in (("ring", "bare ring"), ("control", "bare control-shaped ring (stage 3 also reads 0 and 1)")):
+        for part, label in (("e2e", "to stage 4"), ("loop", "back to stage 0")):
+            print(f"| {what} {label}, scheduled like the deployment (mean of before and after) | " +
+                  " | ".join(fmt(ring[(RING_OF[d], shape)][part]) if d in RING_OF else "-" for d in names) + " |")
+        print(f"| {what} back to stage 0 / 5 isolated bare hops (p50 ; p99) | " + " | ".join(
+            f"{ring[(RING_OF[d], shape)]['loop']['p50'] / (5 * bare['p50']):.2f}x ; "
+            f"{ring[(RING_OF[d], shape)]['loop']['p99'] / (5 * bare['p99']):.2f}x" if d in RING_OF else "-"
+            for d in names) + " |")
     r = {d: ratios(bare, flights, unrecorded, ring, d) for d in names}
     for i, label in enumerate(RATIO_LABELS):
         print(f"| {label} (p50 ; p99) | " + " | ".join(rt(r[d][i]) for d in names) + " |")

@@ -142,16 +142,6 @@ class PlantNode : public runtime::Component {
   }
 
   void publish(const StepOutputs& out) {
-    for (const ImuSample& s : out.imu) {
-      last_imu_ = to_msg(s);
-      {
-        std::lock_guard<std::mutex> lock(mutex_);
-        imu_sent_stamp_ns_ = last_imu_.header().stamp_ns();
-        imu_sent_ns_ = dds::dds_clock_now_ns();
-        imu_answered_ = false;
-      }
-      imu_writer_.publish(last_imu_);
-    }
     for (const PoseMeasurement& s : out.pose) {
       msg::PoseMeasurement m = to_msg(s, config_.sim.pose);
       pose_writer_.publish(m);
@@ -163,6 +153,18 @@ class PlantNode : public runtime::Component {
     for (const GroundTruth& s : out.ground_truth) {
       msg::GroundTruth m = to_msg(s, plant_.rotor_count());
       truth_writer_.publish(m);
+    }
+    // The IMU sample last: it starts the control chain, which on a shared CPU would otherwise wait for the
+    // simulator's own outputs (ground truth, rotor speeds: no real vehicle publishes them).
+    for (const ImuSample& s : out.imu) {
+      last_imu_ = to_msg(s);
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        imu_sent_stamp_ns_ = last_imu_.header().stamp_ns();
+        imu_sent_ns_ = dds::dds_clock_now_ns();
+        imu_answered_ = false;
+      }
+      imu_writer_.publish(last_imu_);
     }
     for (const FaultEvent& f : out.faults) {
       ++faults_;

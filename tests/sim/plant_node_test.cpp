@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <map>
 #include <mutex>
 #include <thread>
 
@@ -61,15 +62,19 @@ TEST(PlantNode, LockstepMatchesTheCoreBitForBit) {
   std::mutex m;
   std::vector<std::uint64_t> imu_stamps;
   msg::GroundTruth last_truth;
-  dds::Reader<msg::GroundTruth> truth(p, "ground_truth", [&](const msg::GroundTruth& g, const dds::SampleInfo&) {
+  // Publish times (the DDS source timestamps) of each step's ground truth and first IMU sample.
+  std::map<std::uint64_t, std::uint64_t> truth_sent, imu_sent;
+  dds::Reader<msg::GroundTruth> truth(p, "ground_truth", [&](const msg::GroundTruth& g, const dds::SampleInfo& info) {
     std::lock_guard<std::mutex> lock(m);
     last_truth = g;
+    truth_sent.emplace(g.header().stamp_ns(), info.source_timestamp_ns);
   });
   LatencyHistogram forward;  // IMU publish -> reception here, on the DDS clock: the first half of the loop
   dds::Reader<msg::ImuSample> imu(p, "imu", [&](const msg::ImuSample& s, const dds::SampleInfo& info) {
     {
       std::lock_guard<std::mutex> lock(m);
       imu_stamps.push_back(s.header().stamp_ns());
+      imu_sent.emplace(s.header().stamp_ns(), info.source_timestamp_ns);
       forward.add(info.reception_timestamp_ns - info.source_timestamp_ns);
     }
     msg::RotorCommand c;
@@ -118,6 +123,16 @@ TEST(PlantNode, LockstepMatchesTheCoreBitForBit) {
     ASSERT_TRUE(d == 0u || d == 1'000'000u) << "IMU sample " << i << " skipped or out of order (" << d << " ns)";
   }
   EXPECT_EQ(last_truth.header().stamp_ns(), plant.time_ns());
+  // The IMU sample is each step's last write: the control chain it starts never waits for the simulator's
+  // own outputs.
+  std::size_t compared = 0;
+  for (const auto& [stamp, sent] : imu_sent) {
+    const auto t = truth_sent.find(stamp);
+    if (t == truth_sent.end()) continue;
+    ++compared;
+    EXPECT_LT(t->second, sent) << "ground truth of the step at " << stamp << " ns published after its IMU sample";
+  }
+  EXPECT_GE(compared, static_cast<std::size_t>(kSteps));
   EXPECT_GT(plant.state().body.p_W.z(), 0.0) << "the vehicle took off";
   for (int a = 0; a < 3; ++a) {
     EXPECT_EQ(last_truth.p_W()[static_cast<std::size_t>(a)], plant.state().body.p_W[a]) << a;

@@ -17,7 +17,10 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include <algorithm>
+#include <memory>
 #include <stdexcept>
+#include <vector>
 
 #include "hop_common.hpp"
 #include "mavstack/msg/sensorsPubSubTypes.h"
@@ -69,21 +72,47 @@ struct ReaderListener : public fdds::DataReaderListener {
   }
 };
 
-struct RelayListener : public fdds::DataReaderListener {
-  explicit RelayListener(HopRecorder& r) : recorder(r) {}
+// A ring's relay: forwards each sample of its main input (0) unchanged, first, and records after, so that
+// the recording is not on the ring's path. With other inputs it waits for them too, as the stack's rate
+// loop (trigger: command) waits for the IMU sample and the estimator's state of step k as well as the
+// command: sample k goes out once every input has delivered seq k, from whichever input came last.
+struct JoinRelay {
+  JoinRelay(HopRecorder& r, std::size_t inputs) : recorder(r), newest(inputs, 0) {}
   HopRecorder& recorder;
-  fdds::DataWriter* writer{nullptr};  // set before the reader exists
+  fdds::DataWriter* writer{nullptr};  // set before the readers exist
+  std::mutex mutex;
+  std::vector<std::uint64_t> newest;  // per input: the newest seq delivered
+  msg::ImuSample pending;              // the main input's newest sample, until forwarded
+  bool has_pending{false};
+
+  void on_sample(std::size_t input, const msg::ImuSample& s, std::uint64_t now) {
+    std::lock_guard<std::mutex> lock(mutex);
+    const std::uint64_t seq = s.header().seq();
+    newest[input] = std::max(newest[input], seq);
+    if (input == 0) {
+      pending = s;
+      has_pending = true;
+    }
+    if (has_pending && std::all_of(newest.begin(), newest.end(), [&](std::uint64_t n) { return n >= pending.header().seq(); })) {
+      writer->write(&pending);
+      has_pending = false;
+    }
+    if (input == 0) recorder.on_sample(now, s.header());
+  }
+};
+
+struct JoinInput : public fdds::DataReaderListener {
+  JoinInput(JoinRelay& j, std::size_t i) : join(j), input(i) {}
+  JoinRelay& join;
+  std::size_t input;
   MatchWait match;
   msg::ImuSample sample;
 
-  // Forwards first, records after: the recording is not on the ring's path.
   void on_data_available(fdds::DataReader* reader) override {
     fdds::SampleInfo info;
     while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
       const std::uint64_t now = clock::now_ns();
-      if (!info.valid_data) continue;
-      writer->write(&sample);
-      recorder.on_sample(now, sample.header());
+      if (info.valid_data) join.on_sample(input, sample, now);
     }
   }
   void on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus& s) override {
@@ -184,14 +213,14 @@ bool run_bare_subscriber(const HopConfig& c, HopRecorder& recorder, const std::f
 }
 
 bool run_bare_ring_source(const HopConfig& c, const std::string& out_topic, const std::string& in_topic,
-                          HopRecorder& recorder, const PeerReady& peers_ready) {
+                          HopRecorder& recorder, const PeerReady& peers_ready, int out_readers) {
   BareParticipant p(c);
   WriterListener writer_listener;
   ReaderListener reader_listener(recorder);
   fdds::DataWriter* writer = p.writer(out_topic, &writer_listener);
   fdds::DataReader* reader = p.reader(in_topic, &reader_listener);
-  const bool ok = writer_listener.match.wait(1, c.match_timeout_s) && reader_listener.match.wait(1, c.match_timeout_s) &&
-                  peers_ready();
+  const bool ok = writer_listener.match.wait(out_readers, c.match_timeout_s) &&
+                  reader_listener.match.wait(1, c.match_timeout_s) && peers_ready();
   if (ok) {
     publish_loop(c, [&](msg::ImuSample& s) { writer->write(&s); });
     recorder.wait_done(kIdleTimeoutS, kIdleTimeoutS);  // the last samples are still on their way round
@@ -203,18 +232,26 @@ bool run_bare_ring_source(const HopConfig& c, const std::string& out_topic, cons
 }
 
 bool run_bare_relay(const HopConfig& c, const std::string& in_topic, const std::string& out_topic,
-                    HopRecorder& recorder, const std::function<void()>& ready) {
+                    HopRecorder& recorder, const std::function<void()>& ready,
+                    const std::vector<std::string>& join_topics, int out_readers) {
   BareParticipant p(c);
   WriterListener writer_listener;
-  RelayListener relay(recorder);
+  JoinRelay relay(recorder, 1 + join_topics.size());
   relay.writer = p.writer(out_topic, &writer_listener);
-  fdds::DataReader* reader = p.reader(in_topic, &relay);
-  const bool ok = writer_listener.match.wait(1, c.match_timeout_s) && relay.match.wait(1, c.match_timeout_s);
+  std::vector<std::unique_ptr<JoinInput>> inputs;
+  std::vector<fdds::DataReader*> readers;
+  for (std::size_t i = 0; i <= join_topics.size(); ++i) {
+    inputs.push_back(std::make_unique<JoinInput>(relay, i));
+    readers.push_back(p.reader(i == 0 ? in_topic : join_topics[i - 1], inputs.back().get()));
+  }
+  const bool ok =
+      writer_listener.match.wait(out_readers, c.match_timeout_s) &&
+      std::all_of(inputs.begin(), inputs.end(), [&](const auto& in) { return in->match.wait(1, c.match_timeout_s); });
   if (ok) {
     ready();
     recorder.wait_done(receive_timeout_s(c), kIdleTimeoutS);
   }
-  reader->set_listener(nullptr);
+  for (fdds::DataReader* r : readers) r->set_listener(nullptr);
   relay.writer->set_listener(nullptr);
   p.release();
   return ok;

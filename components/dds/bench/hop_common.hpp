@@ -119,11 +119,15 @@ bool run_bare_publisher(const HopConfig& c, const PeerReady& peer_ready);
 /// Calls `ready` once its reader matched, then records until done; false if it never matched.
 bool run_bare_subscriber(const HopConfig& c, HopRecorder& recorder, const std::function<void()>& ready);
 /// A ring's first stage: publishes on `out_topic` and records each sample's return on `in_topic` (the
-/// whole ring). False if its endpoints did not match or the relays never got ready.
+/// whole ring). Waits for `out_readers` readers of `out_topic`. False if its endpoints did not match or the
+/// relays never got ready.
 bool run_bare_ring_source(const HopConfig& c, const std::string& out_topic, const std::string& in_topic,
-                          HopRecorder& recorder, const PeerReady& peers_ready);
+                          HopRecorder& recorder, const PeerReady& peers_ready, int out_readers = 1);
 /// A ring's later stage: writes every sample of `in_topic` unchanged on `out_topic`, recording the latency
-/// from the source up to it. Calls `ready` once both endpoints matched.
+/// from the source up to it. With `join_topics`, sample k goes out once sample k (by seq) has also come on
+/// each of them, whichever arrives last. Waits for `out_readers` readers of `out_topic`; calls `ready` once
+/// all its endpoints matched.
 bool run_bare_relay(const HopConfig& c, const std::string& in_topic, const std::string& out_topic,
-                    HopRecorder& recorder, const std::function<void()>& ready);
+                    HopRecorder& recorder, const std::function<void()>& ready,
+                    const std::vector<std::string>& join_topics = {}, int out_readers = 1);
 }  // namespace mavstack::bench

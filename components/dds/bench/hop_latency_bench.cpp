@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -48,6 +49,7 @@ struct Options {
   std::vector<int> cpus;             // chain: the CPU of each stage (empty: any)
   int priority{0};                   // chain: SCHED_FIFO priority of every stage (0: normal scheduling)
   int index{0};                      // relay only: its stage, 1..chain-1
+  std::string shape{"ring"};         // chain: ring | control (the stack's dataflow, --chain 5 only)
 };
 
 [[noreturn]] void usage(const std::string& why) {
@@ -55,7 +57,9 @@ struct Options {
             << "usage: hop_latency_bench [--count N=5000] [--rounds R=2] [--warmup W=200] [--domain-base D=150]\n"
             << "                         [--data-sharing auto|off]\n"
             << "       hop_latency_bench --chain N [--cpus C0,C1,...] [--priority P] [--count N] [--warmup W]\n"
-            << "                         [--domain-base D]   a bare Fast DDS ring of N processes\n";
+            << "                         [--domain-base D] [--shape ring|control]\n"
+            << "                         a bare Fast DDS ring of N processes; --shape control (N = 5): stage 3\n"
+            << "                         also reads stages 0 and 1, as the stack's rate loop does\n";
   std::exit(2);
 }
 
@@ -84,6 +88,7 @@ Options parse(int argc, char** argv) {
     else if (a == "--chain") o.chain = number();
     else if (a == "--priority") o.priority = number();
     else if (a == "--index") o.index = number();
+    else if (a == "--shape") o.shape = v;
     else if (a == "--cpus") {
       std::stringstream in(v);
       for (std::string item; std::getline(in, item, ',');) {
@@ -98,6 +103,8 @@ Options parse(int argc, char** argv) {
     if (o.chain < 2 || o.chain > 16) usage("--chain is 2..16 stages");
     if (!o.cpus.empty() && static_cast<int>(o.cpus.size()) != o.chain) usage("--cpus needs one CPU per stage");
     if (o.priority > 99) usage("--priority is 0..99");
+    if (o.shape != "ring" && o.shape != "control") usage("--shape is ring or control");
+    if (o.shape == "control" && o.chain != 5) usage("--shape control needs --chain 5");
     if (o.domain_base > 232) usage("--domain-base past 232");
     if (o.role == "relay" && (o.index < 1 || o.index >= o.chain || o.domain < 0 || o.report_fd < 0)) {
       usage("--role relay needs --index 1..chain-1, --domain and --report-fd");
@@ -187,6 +194,20 @@ int subscriber_main(const Options& o) {
 // The ring's topics: stage i writes ring_topic(i), stage i+1 (mod n) reads it; all on the 'imu' profile.
 std::string ring_topic(const HopConfig& c, int i) { return c.topic_name + "_ring" + std::to_string(i); }
 
+// --shape control: the stack's loop, plant (0) -> estimator (1) -> outer loop (2) -> rate loop (3) ->
+// allocator (4) -> plant, where the rate loop also reads the plant's IMU and the estimator's state.
+constexpr int kControlJoinStage = 3;
+bool control_shape(const Options& o) { return o.shape == "control"; }
+// The other stages whose topic stage `stage` reads besides its predecessor's.
+std::vector<int> joined_stages(const Options& o, int stage) {
+  return control_shape(o) && stage == kControlJoinStage ? std::vector<int>{0, 1} : std::vector<int>{};
+}
+// How many readers stage `stage`'s topic has.
+int readers_of(const Options& o, int stage) {
+  const auto j = joined_stages(o, kControlJoinStage);
+  return 1 + static_cast<int>(std::count(j.begin(), j.end(), stage));
+}
+
 // Pins the calling stage to its CPU of --cpus (none given: any) at --priority.
 void schedule_stage(const Options& o, int stage, const std::string& name) {
   runtime::apply_scheduling(name, o.cpus.empty() ? std::vector<int>{} : std::vector<int>{o.cpus[stage]}, o.priority);
@@ -198,7 +219,10 @@ int relay_main(const Options& o) {
   schedule_stage(o, o.index, "relay " + std::to_string(o.index));
   HopRecorder recorder(c);
   const auto ready = [&] { write_all(o.report_fd, "ready\n"); };
-  if (!run_bare_relay(c, ring_topic(c, o.index - 1), ring_topic(c, o.index), recorder, ready)) {
+  std::vector<std::string> joined;
+  for (int stage : joined_stages(o, o.index)) joined.push_back(ring_topic(c, stage));
+  if (!run_bare_relay(c, ring_topic(c, o.index - 1), ring_topic(c, o.index), recorder, ready, joined,
+                      readers_of(o, o.index))) {
     std::cerr << "hop_latency_bench relay " << o.index << ": not matched within " << c.match_timeout_s << " s\n";
     return 1;
   }
@@ -465,7 +489,8 @@ int chain_main(const Options& o) {
   const std::string qos_file = dds::default_qos_file();
   HopConfig c = config_for(o, qos_file);
   c.domain_id = o.domain_base;
-  std::cout << "hop_latency_bench: bare ring of " << o.chain << " processes on '" << ring_topic(c, 0) << "'.., "
+  std::cout << "hop_latency_bench: bare " << (control_shape(o) ? "control-shaped " : "") << "ring of " << o.chain
+            << " processes on '" << ring_topic(c, 0) << "'.., "
             << c.rate_hz << " Hz, profile '" << c.qos_profile << "', CPUs "
             << (o.cpus.empty() ? std::string("any") : runtime::cpu_list(o.cpus)) << ", "
             << (o.priority > 0 ? "SCHED_FIFO " + std::to_string(o.priority) : std::string("normal scheduling")) << ", "
@@ -473,7 +498,7 @@ int chain_main(const Options& o) {
   std::vector<std::string> base_args = {"--role", "relay", "--chain", std::to_string(o.chain), "--priority",
                                         std::to_string(o.priority), "--domain", std::to_string(c.domain_id),
                                         "--count", std::to_string(o.count), "--warmup", std::to_string(o.warmup),
-                                        "--qos-file", qos_file};
+                                        "--qos-file", qos_file, "--shape", o.shape};
   if (!o.cpus.empty()) {
     base_args.push_back("--cpus");
     base_args.push_back(runtime::cpu_list(o.cpus));
@@ -502,7 +527,8 @@ int chain_main(const Options& o) {
   RunResult& ring = stages.back();  // stage n-1's slot holds the whole ring, as received back here
   bool published = false;
   try {
-    published = run_bare_ring_source(c, ring_topic(c, 0), ring_topic(c, o.chain - 1), recorder, relays_ready);
+    published =
+        run_bare_ring_source(c, ring_topic(c, 0), ring_topic(c, o.chain - 1), recorder, relays_ready, readers_of(o, 0));
   } catch (const std::exception& e) {
     ring.error = e.what();
   }
