@@ -93,7 +93,8 @@ struct JoinRelay {
       pending = s;
       has_pending = true;
     }
-    if (has_pending && std::all_of(newest.begin(), newest.end(), [&](std::uint64_t n) { return n >= pending.header().seq(); })) {
+    const std::uint64_t k = pending.header().seq();
+    if (has_pending && std::all_of(newest.begin(), newest.end(), [&](std::uint64_t n) { return n >= k; })) {
       writer->write(&pending);
       has_pending = false;
     }
