@@ -1,6 +1,8 @@
 // DDS runtime behaviour inside one test process: topic table, composition, latched trajectory for a late
 // joiner, loud QoS mismatch reports. Each test uses its own domain id (tests run in parallel).
 #include <gtest/gtest.h>
+#include <pthread.h>
+#include <sched.h>
 
 #include <algorithm>
 #include <atomic>
@@ -215,25 +217,61 @@ TEST(Composition, TwoComponentsInOneProcessExchangeSamples) {
 // write() returns (no DDS copy on top), with the
 // publish time as source timestamp; a reader in another participant gets the same sample through DDS with
 // the same source timestamp, so latencies computed from either side agree.
+// The estimator's pose reader moves its own thread one real-time priority down (a pose update then waits
+// for the control chain); a thread at normal scheduling or at priority 1 is left as it is.
+TEST(Scheduling, LowerThreadRealtimePriorityMovesAFifoThreadOneDown) {
+  struct Seen {
+    bool fifo_allowed{false};
+    int first{-1}, priority_after_first{-1}, at_one{-1}, priority_at_one{-1}, normal{-1}, normal_policy{-1};
+  } seen;
+  std::thread([&] {
+    seen.normal = runtime::lower_thread_realtime_priority();
+    sched_param p{};
+    pthread_getschedparam(pthread_self(), &seen.normal_policy, &p);
+    p.sched_priority = 10;
+    if (pthread_setschedparam(pthread_self(), SCHED_FIFO, &p) != 0) return;  // no CAP_SYS_NICE
+    seen.fifo_allowed = true;
+    seen.first = runtime::lower_thread_realtime_priority();
+    int policy = 0;
+    pthread_getschedparam(pthread_self(), &policy, &p);
+    seen.priority_after_first = policy == SCHED_FIFO ? p.sched_priority : -1;
+    p.sched_priority = 1;
+    pthread_setschedparam(pthread_self(), SCHED_FIFO, &p);
+    seen.at_one = runtime::lower_thread_realtime_priority();
+    pthread_getschedparam(pthread_self(), &policy, &p);
+    seen.priority_at_one = policy == SCHED_FIFO ? p.sched_priority : -1;
+  }).join();
+  EXPECT_EQ(seen.normal, 0);
+  EXPECT_EQ(seen.normal_policy, SCHED_OTHER);
+  if (!seen.fifo_allowed) GTEST_SKIP() << "SCHED_FIFO not permitted here";
+  EXPECT_EQ(seen.first, 9);
+  EXPECT_EQ(seen.priority_after_first, 9);
+  EXPECT_EQ(seen.at_one, 0);
+  EXPECT_EQ(seen.priority_at_one, 1);
+}
+
 TEST(Composition, LocalReadersAreCalledInTheWritersThreadOnce) {
   dds::Participant composed = make_participant(190, "composed");
   dds::Participant remote = make_participant(190, "remote");
   dds::Writer<msg::ImuSample> writer(composed, "imu");
   std::mutex m;
   std::vector<std::pair<std::uint64_t, std::uint64_t>> local, far;  // (seq, source timestamp)
-  std::atomic<int> local_in_writer_thread{0};
+  std::atomic<int> local_in_writer_thread{0}, local_flagged{0}, far_flagged{0};
   std::atomic<const msg::ImuSample*> delivered{nullptr};
   const std::thread::id writer_thread = std::this_thread::get_id();
   dds::Reader<msg::ImuSample> local_reader(composed, "imu", [&](const msg::ImuSample& s, const dds::SampleInfo& i) {
     if (std::this_thread::get_id() == writer_thread) ++local_in_writer_thread;
+    if (dds::in_local_delivery()) ++local_flagged;
     delivered = &s;
     std::lock_guard<std::mutex> lock(m);
     local.emplace_back(s.header().seq(), i.source_timestamp_ns);
   });
   dds::Reader<msg::ImuSample> remote_reader(remote, "imu", [&](const msg::ImuSample& s, const dds::SampleInfo& i) {
+    if (dds::in_local_delivery()) ++far_flagged;
     std::lock_guard<std::mutex> lock(m);
     far.emplace_back(s.header().seq(), i.source_timestamp_ns);
   });
+  EXPECT_FALSE(dds::in_local_delivery());
   ASSERT_TRUE(writer.wait_for_matched(2, kMatchTimeoutS));
   ASSERT_TRUE(remote_reader.wait_for_matched(1, kMatchTimeoutS));
   constexpr int kCount = 50;
@@ -251,6 +289,9 @@ TEST(Composition, LocalReadersAreCalledInTheWritersThreadOnce) {
   std::lock_guard<std::mutex> lock(m);
   ASSERT_EQ(local.size(), static_cast<std::size_t>(kCount));
   EXPECT_EQ(local_in_writer_thread.load(), kCount);
+  EXPECT_EQ(local_flagged.load(), kCount) << "in_local_delivery() inside every local callback";
+  EXPECT_EQ(far_flagged.load(), 0) << "and in no DDS listener's";
+  EXPECT_FALSE(dds::in_local_delivery()) << "nor after the writes";
   EXPECT_EQ(local_reader.counters().samples, static_cast<std::uint64_t>(kCount));
   ASSERT_EQ(far.size(), static_cast<std::size_t>(kCount));
   for (int i = 0; i < kCount; ++i) {

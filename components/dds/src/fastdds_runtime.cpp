@@ -158,6 +158,8 @@ struct ThreadDelivery {
 };
 thread_local ThreadDelivery t_delivery;
 
+bool in_local_delivery() { return t_delivery.depth > 0; }
+
 struct LocalRoute {
   struct Members {
     std::vector<std::shared_ptr<LocalSink>> sinks;

@@ -1,5 +1,6 @@
 #include "mavstack/runtime/process.hpp"
 
+#include <pthread.h>
 #include <sched.h>
 #include <unistd.h>
 
@@ -249,6 +250,16 @@ void apply_scheduling(const std::string& name, const std::vector<int>& cpus, int
       log::info(name, "SCHED_FIFO priority " + std::to_string(realtime_priority));
     }
   }
+}
+
+int lower_thread_realtime_priority() {
+  int policy = 0;
+  sched_param param{};
+  if (pthread_getschedparam(pthread_self(), &policy, &param) != 0 || policy != SCHED_FIFO || param.sched_priority <= 1) {
+    return 0;
+  }
+  --param.sched_priority;
+  return pthread_setschedparam(pthread_self(), SCHED_FIFO, &param) == 0 ? param.sched_priority : 0;
 }
 
 ProcessResult run_process(const ProcessSpec& spec, const std::atomic<bool>& stop) {

@@ -29,6 +29,10 @@ struct SampleInfo {
 /// Now on the clock of SampleInfo's timestamps (the DDS implementation's, the host's realtime clock).
 std::uint64_t dds_clock_now_ns();
 
+/// True while the calling thread runs reader callbacks for a writer of the same participant (components
+/// composed in one process call each other in the writer's thread), false in a DDS listener thread.
+bool in_local_delivery();
+
 struct EndpointCounters {
   std::uint64_t samples{0};          // written or received
   std::uint64_t deadline_misses{0};  // offered / requested deadline missed
