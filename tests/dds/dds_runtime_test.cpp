@@ -212,11 +212,6 @@ TEST(Composition, TwoComponentsInOneProcessExchangeSamples) {
   EXPECT_EQ(max_seen_participants.load(), 1);
   EXPECT_TRUE(wait_until([&] { return status_components_mask.load() == 3; }, 5.0));
 }
-// Endpoints of one participant (components composed in one process) on a volatile topic: the reader gets
-// each sample once, the writer's own object (not deserialized), called in the writer's thread before
-// write() returns (no DDS copy on top), with the
-// publish time as source timestamp; a reader in another participant gets the same sample through DDS with
-// the same source timestamp, so latencies computed from either side agree.
 // The estimator's pose reader moves its own thread one real-time priority down (a pose update then waits
 // for the control chain); a thread at normal scheduling or at priority 1 is left as it is.
 TEST(Scheduling, LowerThreadRealtimePriorityMovesAFifoThreadOneDown) {
@@ -250,6 +245,11 @@ TEST(Scheduling, LowerThreadRealtimePriorityMovesAFifoThreadOneDown) {
   EXPECT_EQ(seen.priority_at_one, 1);
 }
 
+// Endpoints of one participant (components composed in one process) on a volatile topic: the reader gets
+// each sample once, the writer's own object (not deserialized), called in the writer's thread before
+// write() returns (no DDS copy on top), with the publish time as source timestamp, and in_local_delivery()
+// says so; a reader in another participant gets the same sample through DDS with the same source
+// timestamp, so latencies computed from either side agree.
 TEST(Composition, LocalReadersAreCalledInTheWritersThreadOnce) {
   dds::Participant composed = make_participant(190, "composed");
   dds::Participant remote = make_participant(190, "remote");

@@ -255,9 +255,8 @@ void apply_scheduling(const std::string& name, const std::vector<int>& cpus, int
 int lower_thread_realtime_priority() {
   int policy = 0;
   sched_param param{};
-  if (pthread_getschedparam(pthread_self(), &policy, &param) != 0 || policy != SCHED_FIFO || param.sched_priority <= 1) {
-    return 0;
-  }
+  if (pthread_getschedparam(pthread_self(), &policy, &param) != 0) return 0;
+  if (policy != SCHED_FIFO || param.sched_priority <= 1) return 0;
   --param.sched_priority;
   return pthread_setschedparam(pthread_self(), SCHED_FIFO, &param) == 0 ? param.sched_priority : 0;
 }
