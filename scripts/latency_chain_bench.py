@@ -10,9 +10,10 @@ normal scheduling and once pinned and prioritized as each of deploy/deployments/
 and sim_multi_process_rt1.yaml places the chain's processes; then the serial-chain scenario
 (deploy/scenarios/latency_serial.yaml: plant IMU -> estimator -> controller -> rate loop -> allocator -> plant
 at 1 kHz on the wall clock) in each deployment, recorded, then each once more without the recorder (an
-observer that costs the chain a UDP send per sample); then the bare hop and the rings again. Per hop and end to end (p50/p99/max) from `mav report
---json`; each DDS hop's reception latency and the loop back into the plant from the processes' own
-measurements (their log lines); the stack's CPU per simulated second from `mav fly`.
+observer that costs the chain a UDP send per sample); then the bare hop and the rings again. Per hop and end
+to end (p50/p99/max) from `mav report --json`; each DDS hop's reception latency and the loop back into the
+plant from the processes' own measurements (their log lines); the stack's CPU per simulated second from
+`mav fly`.
 Prints a Markdown report for docs/BENCHMARKS.md. Nothing here is asserted: it is a benchmark, run on an
 idle machine.
 """

@@ -93,10 +93,12 @@ struct JoinRelay {
       pending = s;
       has_pending = true;
     }
-    const std::uint64_t k = pending.header().seq();
-    if (has_pending && std::all_of(newest.begin(), newest.end(), [&](std::uint64_t n) { return n >= k; })) {
-      writer->write(&pending);
-      has_pending = false;
+    if (has_pending) {
+      const std::uint64_t k = pending.header().seq();
+      if (std::all_of(newest.begin(), newest.end(), [&](std::uint64_t n) { return n >= k; })) {
+        writer->write(&pending);
+        has_pending = false;
+      }
     }
     if (input == 0) recorder.on_sample(now, s.header());
   }
