@@ -171,6 +171,11 @@ add_test(NAME config_error.set_unknown_key
 add_test(NAME config_error.set_unknown_component
   COMMAND ${expect} 2 "mav launch: --set plnt.mode=realtime: no component named 'plnt' (components: estimator, ..."
           -- ${mav} launch ${MAVSTACK_SOURCE_DIR}/deploy/deployments/sim_multi_process.yaml --set plnt.mode=realtime)
+add_test(NAME config_error.launch_bad_observers
+  COMMAND ${expect} 2 "mav launch: --observers: expected 0..16, got 'one'"
+          -- ${mav} launch ${MAVSTACK_SOURCE_DIR}/deploy/deployments/sim_multi_process.yaml --observers one)
+add_test(NAME config_error.run_bad_observers
+  COMMAND ${expect} 2 "mav run: --observers: expected 0..16, got '17'" -- ${mav} run ${plant_process} --observers 17)
 
 # The estimator node over DDS: initialization and reset on request.
 add_executable(estimator_node_test estimation/estimator_node_test.cpp)

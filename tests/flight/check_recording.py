@@ -3,11 +3,12 @@
 report from the recording alone (`mav report --json`) and asserts on it:
   - per phase, the tracking error of ground truth against the controller's recorded reference
     (PHASE=MAX_RMS[:MAX_MAX[:MAX_Z]] in metres, as check_fly.py), with every sample of the phase there;
-  - every topic the stack publishes periodically is present at its nominal rate (simulated time), and
-    the 1 kHz topics nearly complete (lost <= 1 %). They are best effort, and the recorder takes them over
-    UDP while lockstep runs at ~10x real time: on the VM of 2026-12-22 some flights lost up to 0.4 % of a
-    topic in bursts, with the plant's clock waiting for the recorder (docs/BENCHMARKS.md, Recorder);
-  - no sequence gaps on the reliable topics (requests, replies, trajectories, phases, status);
+  - every topic the stack publishes periodically is present at its nominal rate (simulated time), from
+    each writer's first sample on (`mav fly --record` starts the stack's components only once every writer
+    has matched the recorder), and nearly complete (lost in gaps <= 0.1 %: best effort, taken over UDP while
+    lockstep runs at ~10x real time; none has been seen lost since that gate, docs/BENCHMARKS.md, Recorder);
+  - no sequence gaps on the reliable topics (requests, replies, trajectories, phases, status), and none
+    of their samples missing before the first recorded one;
   - the estimator's error inside its 3-sigma bound on each axis at least 99 % of the time.
 
 check_recording.py MAV SCENARIO DOMAIN OUT_DIR [--deploy FILE] PHASE=BOUNDS ..."""
@@ -78,14 +79,16 @@ def main():
             check(False, f"{topic}: {len(rows)} rows in the report (expected 1)")
             continue
         t = rows[0]
-        lost = t["missing_before_first"] + t["lost_in_gaps"]
-        check(abs(t["rate_hz"] / nominal - 1) < 0.005 and lost <= 0.01 * t["count"],
+        check(abs(t["rate_hz"] / nominal - 1) < 0.005 and t["missing_before_first"] == 0
+              and t["lost_in_gaps"] <= 0.001 * t["count"],
               f"{topic}: {t['rate_hz']:.2f} Hz in simulated time (nominal {nominal}), {t['count']} samples, "
-              f"{lost} lost")
+              f"{t['missing_before_first']} missing before the first, {t['lost_in_gaps']} lost in gaps")
     for topic in sorted(RELIABLE):
         rows = topics.get(topic, [])
         gaps = sum(t["seq_gaps"] for t in rows)
-        check(bool(rows) and gaps == 0, f"{topic}: {sum(t['count'] for t in rows)} samples, {gaps} sequence gaps")
+        before = sum(t["missing_before_first"] for t in rows)
+        check(bool(rows) and gaps == 0 and before == 0,
+              f"{topic}: {sum(t['count'] for t in rows)} samples, {gaps} sequence gaps, {before} missing before the first")
     est = report["estimator"]
     check(est["samples"] > 1000 and min(est["within_3sigma"]) >= 0.99,
           f"estimator error inside 3 sigma: {[round(v, 4) for v in est['within_3sigma']]} of {est['samples']} (>= 0.99)")

@@ -304,6 +304,10 @@ int run_fly(const std::vector<std::string>& in, const std::atomic<bool>& stop) {
   }
 
   std::vector<std::string> launch_argv{"mav", "launch", scenario.deployment, "--domain", std::to_string(domain)};
+  if (rec) {  // every process's writers reach the recorder from their first sample on, this runner's too
+    launch_argv.push_back("--observers");
+    launch_argv.push_back("1");
+  }
   for (const auto& t : sets) {
     launch_argv.push_back("--set");
     launch_argv.push_back(t);
@@ -329,6 +333,9 @@ int run_fly(const std::vector<std::string>& in, const std::atomic<bool>& stop) {
                                      "rate_thrust_command", "angular_accel_thrust", "rotor_command"},
                                     20.0)) {
     std::fprintf(stderr, "[warn] [fly] the recorder has not matched every writer yet; the recording may miss samples\n");
+  }
+  if (rec && !participant.wait_for_foreign_readers(1, 20.0).empty()) {
+    std::fprintf(stderr, "[warn] [fly] this runner's writers have not matched the recorder yet; it may miss requests\n");
   }
   const auto truth = make_truth_reader();
   {

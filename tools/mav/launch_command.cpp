@@ -36,8 +36,12 @@ std::string components_of(const runtime::ProcessSpec& spec) {
   return s;
 }
 
-pid_t spawn_process(const runtime::DeployedProcess& p, int domain) {
+pid_t spawn_process(const runtime::DeployedProcess& p, int domain, const std::string& observers) {
   std::vector<std::string> argv{"mav", "run", p.file, "--domain", std::to_string(domain)};
+  if (!observers.empty()) {
+    argv.push_back("--observers");
+    argv.push_back(observers);
+  }
   if (p.scheduling.realtime_priority) {
     argv.push_back("--realtime-priority");
     argv.push_back(std::to_string(p.spec.realtime_priority));
@@ -64,10 +68,10 @@ std::string exit_text(int status) {
 
 int run_launch(const std::vector<std::string>& in, const std::atomic<bool>& stop) {
   std::vector<std::string> args = in;
-  std::string host, domain_text;
+  std::string host, domain_text, observers;
   std::vector<runtime::ConfigOverride> overrides;
   for (std::size_t i = 0; i + 1 < args.size();) {
-    if (args[i] == "--host" || args[i] == "--domain" || args[i] == "--set") {
+    if (args[i] == "--host" || args[i] == "--domain" || args[i] == "--set" || args[i] == "--observers") {
       if (args[i] == "--set") {
         try {
           overrides.push_back(runtime::parse_override(args[i + 1]));
@@ -76,7 +80,7 @@ int run_launch(const std::vector<std::string>& in, const std::atomic<bool>& stop
           return kExitConfig;
         }
       } else {
-        (args[i] == "--host" ? host : domain_text) = args[i + 1];
+        (args[i] == "--host" ? host : args[i] == "--domain" ? domain_text : observers) = args[i + 1];
       }
       args.erase(args.begin() + static_cast<long>(i), args.begin() + static_cast<long>(i) + 2);
     } else {
@@ -84,7 +88,13 @@ int run_launch(const std::vector<std::string>& in, const std::atomic<bool>& stop
     }
   }
   if (args.size() != 1) {
-    std::fprintf(stderr, "usage: mav launch DEPLOY.yaml [--host NAME] [--domain N] [--set COMPONENT.KEY=VALUE ...]\n");
+    std::fprintf(stderr, "usage: mav launch DEPLOY.yaml [--host NAME] [--domain N] [--observers N] "
+                         "[--set COMPONENT.KEY=VALUE ...]\n");
+    return kExitConfig;
+  }
+  if (!observers.empty() && (observers.find_first_not_of("0123456789") != std::string::npos || observers.size() > 2 ||
+                             std::stoi(observers) > 16)) {
+    std::fprintf(stderr, "mav launch: --observers: expected 0..16, got '%s'\n", observers.c_str());
     return kExitConfig;
   }
   runtime::Deployment deployment;
@@ -126,7 +136,7 @@ int run_launch(const std::vector<std::string>& in, const std::atomic<bool>& stop
 
   std::fprintf(stderr, "[info] [launch] %s: %zu process(es) on domain %d\n", deployment.name.c_str(), children.size(), domain);
   for (Child& c : children) {
-    if (c.process->start == runtime::StartOrder::kImmediately) c.pid = spawn_process(*c.process, domain);
+    if (c.process->start == runtime::StartOrder::kImmediately) c.pid = spawn_process(*c.process, domain, observers);
   }
   const std::uint64_t discovery_deadline =
       clock::now_ns() + static_cast<std::uint64_t>(deployment.discovery_timeout_s * 1e9);
@@ -159,7 +169,7 @@ int run_launch(const std::vector<std::string>& in, const std::atomic<bool>& stop
         if (!all) std::fprintf(stderr, "[warn] [launch] not every process reported within %.0f s; starting the rest\n",
                                deployment.discovery_timeout_s);
         for (Child& c : children) {
-          if (c.process->start == runtime::StartOrder::kAfterDiscovery) c.pid = spawn_process(*c.process, domain);
+          if (c.process->start == runtime::StartOrder::kAfterDiscovery) c.pid = spawn_process(*c.process, domain, observers);
         }
         late_started = true;
       }
@@ -178,7 +188,7 @@ int run_launch(const std::vector<std::string>& in, const std::atomic<bool>& stop
         } else if (c.process->restart == runtime::RestartPolicy::kOnFailure && c.restarts < c.process->max_restarts) {
           ++c.restarts;
           std::fprintf(stderr, "[warn] [launch] %s; restart %d of %d\n", what.c_str(), c.restarts, c.process->max_restarts);
-          c.pid = spawn_process(*c.process, domain);
+          c.pid = spawn_process(*c.process, domain, observers);
         } else {
           c.done = true;
           failure = what;

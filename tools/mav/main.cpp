@@ -50,10 +50,11 @@ int usage(std::FILE* out, int code) {
                "usage: mav <command> [args]\n"
                "  topics [--json]                   every topic: DDS name, type, QoS, nominal rate\n"
                "  fly SCENARIO.yaml [--deploy D.yaml] [--domain N] [--record F.mcap] [--json]  fly a scenario, print tracking errors\n"
-               "  launch DEPLOY.yaml [--host H] [--domain N] [--set C.KEY=V ...]  start a deployment's processes\n"
-               "  run PROCESS.yaml [--domain N] [--profile P] [--realtime-priority 0..99] [--cpus 0,1] [--set C.KEY=V ...]\n"
-               "      host the components of a process file (--realtime-priority: SCHED_FIFO, 0: normal scheduling;\n"
-               "      --cpus: the CPUs its threads may run on)\n"
+               "  launch DEPLOY.yaml [--host H] [--domain N] [--observers N] [--set C.KEY=V ...]  start a deployment's processes\n"
+               "  run PROCESS.yaml [--domain N] [--profile P] [--realtime-priority 0..99] [--cpus 0,1] [--observers N]\n"
+               "      [--set C.KEY=V ...]  host the components of a process file (--realtime-priority: SCHED_FIFO,\n"
+               "      0: normal scheduling; --cpus: the CPUs its threads may run on; --observers: start the components\n"
+               "      once every writer has matched N readers of another DDS implementation, e.g. `mav record`)\n"
                "      --set COMPONENT.KEY.PATH=VALUE: YAML value laid over that component's config (* = every component\n"
                "      whose config has KEY), e.g. --set plant.sim.seed=3 --set \"*.vehicle=$PWD/deploy/vehicles/quad_x.yaml\"\n"
                "      (relative paths in VALUE resolve against the overridden config file: give absolute ones)\n"
@@ -135,10 +136,12 @@ int cmd_run(std::vector<std::string> args) {
   std::string profile;
   take_option(&args, "--profile", &profile);
   int priority = -1;
+  int observers = -1;
   std::vector<int> cpus;
   try {
     std::string text;
     if (take_option(&args, "--realtime-priority", &text)) priority = parse_int_in("--realtime-priority", text, 0, 99);
+    if (take_option(&args, "--observers", &text)) observers = parse_int_in("--observers", text, 0, 16);
     if (take_option(&args, "--cpus", &text)) {
       for (std::size_t start = 0; start <= text.size();) {  // 0,1,...
         const std::size_t comma = std::min(text.find(',', start), text.size());
@@ -175,6 +178,7 @@ int cmd_run(std::vector<std::string> args) {
   if (!profile.empty()) spec.participant_profile = profile;
   if (priority >= 0) spec.realtime_priority = priority;
   if (!cpus.empty()) spec.cpus = cpus;
+  if (observers >= 0) spec.observers = observers;
   install_signal_handlers();
   try {
     const auto result = mavstack::runtime::run_process(spec, g_stop);

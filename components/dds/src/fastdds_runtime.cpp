@@ -35,6 +35,7 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 #include "mavstack/common/latency_stats.hpp"
 #include "mavstack/common/log.hpp"
@@ -201,6 +202,7 @@ struct Participant::Impl : public fdds::DomainParticipantListener {
   std::map<std::string, std::shared_ptr<LocalRoute>> routes;      // by DDS topic name + QoS profile
   DeadlineMonitor deadlines;                                      // the endpoints' deadlines
   std::set<detail::ReaderCore::Impl*> readers;                    // guarded by mutex
+  std::set<detail::WriterCore::Impl*> writers;                    // guarded by mutex
 
   std::shared_ptr<LocalRoute> route_for(const std::string& dds_name, const std::string& profile) {
     std::lock_guard<std::mutex> lock(mutex);
@@ -417,6 +419,8 @@ struct WriterCore::Impl : public fdds::DataWriterListener {
   std::shared_ptr<LocalRoute> route;  // null: DDS only
   const msg::TypeEntry* type{nullptr};
   MatchState state;
+  std::mutex foreign_mutex;
+  std::set<frtps::rtps::GUID_t> foreign_readers;  // matched readers of another DDS implementation
 
   bool dds_write(const void* sample, const frtps::rtps::Time_t& source_timestamp) {
     frtps::rtps::WriteParams params;
@@ -427,7 +431,19 @@ struct WriterCore::Impl : public fdds::DataWriterListener {
   }
 
   void on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus& s) override {
+    // Called once per match or unmatch, naming that reader: its GUID prefix starts with its vendor id.
+    const frtps::rtps::GUID_t reader = frtps::rtps::iHandle2GUID(s.last_subscription_handle);
+    if (reader.guidPrefix.value[0] != frtps::rtps::c_VendorId_eProsima[0] ||
+        reader.guidPrefix.value[1] != frtps::rtps::c_VendorId_eProsima[1]) {
+      std::lock_guard<std::mutex> lock(foreign_mutex);
+      if (s.current_count_change > 0) foreign_readers.insert(reader);
+      if (s.current_count_change < 0) foreign_readers.erase(reader);
+    }
     state.set(s.current_count);
+  }
+  int foreign() {
+    std::lock_guard<std::mutex> lock(foreign_mutex);
+    return static_cast<int>(foreign_readers.size());
   }
   void on_offered_incompatible_qos(fdds::DataWriter*, const fdds::OfferedIncompatibleQosStatus& s) override {
     ++state.incompatible;
@@ -461,9 +477,15 @@ WriterCore::WriterCore(Participant& participant, std::string_view topic_key, con
     const frtps::rtps::GUID_t guid = w.writer->guid();
     w.route->edit([&](LocalRoute::Members& m) { m.writers.push_back(guid); });
   }
+  std::lock_guard<std::mutex> lock(w.participant->mutex);
+  w.participant->writers.insert(&w);
 }
 
 WriterCore::~WriterCore() {
+  {
+    std::lock_guard<std::mutex> lock(impl_->participant->mutex);
+    impl_->participant->writers.erase(impl_.get());
+  }
   if (impl_->route) {
     const frtps::rtps::GUID_t guid = impl_->writer->guid();
     impl_->route->edit([&](LocalRoute::Members& m) {
@@ -623,6 +645,25 @@ const TopicInfo& ReaderCore::topic() const { return *impl_->info; }
 const std::string& ReaderCore::dds_name() const { return impl_->dds_name; }
 EndpointCounters ReaderCore::counters() const { return impl_->state.counters(); }
 }  // namespace detail
+
+std::vector<std::string> Participant::writers_short_of_foreign_readers(int count) const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  std::vector<std::string> out;
+  for (detail::WriterCore::Impl* w : impl_->writers) {
+    if (w->dds_name == w->info->dds_name && w->foreign() < count) out.push_back(w->dds_name);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::vector<std::string> Participant::wait_for_foreign_readers(int count, double timeout_s) const {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  for (;;) {  // polled: start-up only, and the matches come from several listener threads
+    std::vector<std::string> short_of = writers_short_of_foreign_readers(count);
+    if (short_of.empty() || std::chrono::steady_clock::now() >= until) return short_of;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+}
 
 std::vector<ReceptionLatency> Participant::reception_latencies() const {
   std::lock_guard<std::mutex> lock(impl_->mutex);

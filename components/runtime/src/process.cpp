@@ -281,6 +281,14 @@ ProcessResult run_process(const ProcessSpec& spec, const std::atomic<bool>& stop
   }
   log::info(spec.name, "domain " + std::to_string(participant.domain_id()) + ", " +
                            std::to_string(components.size()) + " component(s), QoS from " + participant.qos_file());
+  if (spec.observers > 0) {
+    // Before start: the first samples (lockstep's first step, the first status) reach the observers too.
+    const std::vector<std::string> short_of = participant.wait_for_foreign_readers(spec.observers, 10.0);
+    if (!short_of.empty()) {
+      log::warn(spec.name, "writers not yet matched by " + std::to_string(spec.observers) + " observer(s) after 10 s: " +
+                               join(short_of) + "; starting anyway");
+    }
+  }
   for (auto& c : components) c->start();
 
   const std::uint64_t t0 = clock::now_ns();

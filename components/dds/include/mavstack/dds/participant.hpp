@@ -58,6 +58,13 @@ class Participant {
   int discovered_participants() const;
   /// Incompatible-QoS reports so far (also logged as errors when they happen).
   std::vector<QosProblem> qos_problems() const;
+  /// This participant's writers on catalog topics (no suffix) with fewer than `count` matched readers of
+  /// another DDS implementation (by the vendor id in the reader's GUID), sorted. Such a reader is an
+  /// observer like the Cyclone DDS recorder: it has seen the writer once it matched it, but the writer
+  /// sends to it only once this side has matched it too, which can come later.
+  std::vector<std::string> writers_short_of_foreign_readers(int count) const;
+  /// Waits until no writer is short of `count` foreign readers; returns those still short at the timeout.
+  std::vector<std::string> wait_for_foreign_readers(int count, double timeout_s) const;
   /// Every current reader's reception latency (readers with no sample from another participant too).
   std::vector<ReceptionLatency> reception_latencies() const;
 

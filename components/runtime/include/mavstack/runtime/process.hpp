@@ -43,6 +43,10 @@ struct ProcessSpec {
   double status_period_s{0.5}; // ComponentStatus heartbeat period
   int realtime_priority{0};    // SCHED_FIFO priority 1..99 of every thread (DDS's too); 0: normal scheduling
   std::vector<int> cpus;       // CPUs every thread may run on; empty: any
+  // Readers of another DDS implementation (the Cyclone DDS recorder of `mav fly --record`) that every
+  // writer on a catalog topic must have matched before the components start (up to 10 s, then a warning):
+  // an observer that has matched a writer still misses its samples until the writer has matched it.
+  int observers{0};
   std::vector<ComponentSpec> components;
 };
 
