@@ -2,7 +2,7 @@
 # confinement in namespaces. Every DDS test has its own domain id (ctest -j2 runs them side by side).
 add_executable(dds_runtime_test dds/dds_runtime_test.cpp)
 target_link_libraries(dds_runtime_test PRIVATE mavstack::builtin mavstack::runtime mavstack::dds mavstack::config
-                                               mavstack::common GTest::gtest_main)
+                                               mavstack::common mavstack_test_support GTest::gtest_main)
 gtest_discover_tests(dds_runtime_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
 add_executable(deadline_monitor_test dds/deadline_monitor_test.cpp)
 target_link_libraries(deadline_monitor_test PRIVATE mavstack::dds GTest::gtest_main)

@@ -22,27 +22,14 @@
 #include "mavstack/msg/status.h"
 #include "mavstack/msg/trajectory.h"
 #include "mavstack/runtime/process.hpp"
+#include "dds_test_util.hpp"
 
 namespace mavstack {
 namespace {
 constexpr double kMatchTimeoutS = 15.0;  // Fast DDS discovery sometimes takes ~3 s on these machines
 
-dds::Participant make_participant(int domain, const std::string& name) {
-  dds::ParticipantOptions o;
-  o.domain_id = domain;
-  o.name = name;
-  return dds::Participant(o);
-}
-
-template <class Predicate>
-bool wait_until(Predicate p, double timeout_s) {
-  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-  while (std::chrono::steady_clock::now() < end) {
-    if (p()) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  return p();
-}
+using test::make_participant;
+using test::wait_until;
 
 // Every topic of idl/topics.yaml names a known type and a profile the XML file defines.
 TEST(TopicCatalog, EveryTopicHasKnownTypeAndProfile) {

@@ -12,5 +12,5 @@ set_tests_properties(recorder_end_to_end PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
 # Fast DDS writers and a Cyclone DDS observer: counted by vendor, and the process gate of `mav fly --record`.
 add_executable(observer_match_test observer_match_test.cpp)
 target_link_libraries(observer_match_test PRIVATE mavstack::recorder mavstack::builtin mavstack::runtime mavstack::dds
-                                                  mavstack::config GTest::gtest_main)
+                                                  mavstack::config mavstack_test_support GTest::gtest_main)
 gtest_discover_tests(observer_match_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)

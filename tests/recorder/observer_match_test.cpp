@@ -18,27 +18,14 @@
 #include "mavstack/msg/sensors.h"
 #include "mavstack/recorder/recorder.hpp"
 #include "mavstack/runtime/process.hpp"
+#include "dds_test_util.hpp"
 
 namespace mavstack {
 namespace {
 constexpr double kMatchTimeoutS = 20.0;  // Fast DDS <-> Cyclone discovery: usually < 1 s, sometimes ~1 s more
 
-dds::Participant make_participant(int domain, const std::string& name) {
-  dds::ParticipantOptions o;
-  o.domain_id = domain;
-  o.name = name;
-  return dds::Participant(o);
-}
-
-template <class Predicate>
-bool wait_until(Predicate p, double timeout_s) {
-  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-  while (std::chrono::steady_clock::now() < end) {
-    if (p()) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  return p();
-}
+using test::make_participant;
+using test::wait_until;
 
 std::string temp_mcap(const std::string& name) {
   return (std::filesystem::temp_directory_path() / (name + "_" + std::to_string(::getpid()) + ".mcap")).string();
