@@ -188,7 +188,8 @@ int run_launch(const std::vector<std::string>& in, const std::atomic<bool>& stop
         } else if (c.process->restart == runtime::RestartPolicy::kOnFailure && c.restarts < c.process->max_restarts) {
           ++c.restarts;
           std::fprintf(stderr, "[warn] [launch] %s; restart %d of %d\n", what.c_str(), c.restarts, c.process->max_restarts);
-          c.pid = spawn_process(*c.process, domain, observers);
+          // Without the observer wait: the vehicle needs the component back now, the recorder can miss a sample.
+          c.pid = spawn_process(*c.process, domain, "");
         } else {
           c.done = true;
           failure = what;

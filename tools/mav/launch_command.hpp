@@ -10,6 +10,7 @@ namespace mavstack::tools {
 /// every process ended cleanly, non-zero naming the process and its components when one failed to start
 /// or died without restart (the others are then stopped). Config errors: exit 2 before anything starts.
 /// `--observers N` is passed to every `mav run` (its components start once each writer has matched N readers
-/// of another DDS implementation: `mav fly --record` passes 1 for its Cyclone DDS recorder).
+/// of another DDS implementation: `mav fly --record` passes 1 for its Cyclone DDS recorder); a restarted
+/// process does not wait for them.
 int run_launch(const std::vector<std::string>& args, const std::atomic<bool>& stop);
 }  // namespace mavstack::tools
