@@ -1,5 +1,6 @@
 #include "launch_command.hpp"
 
+#include "cli_args.hpp"
 #include "spawn_self.hpp"
 
 #include <signal.h>
@@ -36,11 +37,11 @@ std::string components_of(const runtime::ProcessSpec& spec) {
   return s;
 }
 
-pid_t spawn_process(const runtime::DeployedProcess& p, int domain, const std::string& observers) {
+pid_t spawn_process(const runtime::DeployedProcess& p, int domain, int observers) {
   std::vector<std::string> argv{"mav", "run", p.file, "--domain", std::to_string(domain)};
-  if (!observers.empty()) {
+  if (observers > 0) {
     argv.push_back("--observers");
-    argv.push_back(observers);
+    argv.push_back(std::to_string(observers));
   }
   if (p.scheduling.realtime_priority) {
     argv.push_back("--realtime-priority");
@@ -68,7 +69,7 @@ std::string exit_text(int status) {
 
 int run_launch(const std::vector<std::string>& in, const std::atomic<bool>& stop) {
   std::vector<std::string> args = in;
-  std::string host, domain_text, observers;
+  std::string host, domain_text, observers_text;
   std::vector<runtime::ConfigOverride> overrides;
   for (std::size_t i = 0; i + 1 < args.size();) {
     if (args[i] == "--host" || args[i] == "--domain" || args[i] == "--set" || args[i] == "--observers") {
@@ -80,7 +81,7 @@ int run_launch(const std::vector<std::string>& in, const std::atomic<bool>& stop
           return kExitConfig;
         }
       } else {
-        (args[i] == "--host" ? host : args[i] == "--domain" ? domain_text : observers) = args[i + 1];
+        (args[i] == "--host" ? host : args[i] == "--domain" ? domain_text : observers_text) = args[i + 1];
       }
       args.erase(args.begin() + static_cast<long>(i), args.begin() + static_cast<long>(i) + 2);
     } else {
@@ -92,9 +93,11 @@ int run_launch(const std::vector<std::string>& in, const std::atomic<bool>& stop
                          "[--set COMPONENT.KEY=VALUE ...]\n");
     return kExitConfig;
   }
-  if (!observers.empty() && (observers.find_first_not_of("0123456789") != std::string::npos || observers.size() > 2 ||
-                             std::stoi(observers) > 16)) {
-    std::fprintf(stderr, "mav launch: --observers: expected 0..16, got '%s'\n", observers.c_str());
+  int observers = 0;
+  try {
+    if (!observers_text.empty()) observers = parse_int_in("--observers", observers_text, 0, 16);
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "mav launch: %s\n", e.what());
     return kExitConfig;
   }
   runtime::Deployment deployment;
@@ -189,7 +192,7 @@ int run_launch(const std::vector<std::string>& in, const std::atomic<bool>& stop
           ++c.restarts;
           std::fprintf(stderr, "[warn] [launch] %s; restart %d of %d\n", what.c_str(), c.restarts, c.process->max_restarts);
           // Without the observer wait: the vehicle needs the component back now, the recorder can miss a sample.
-          c.pid = spawn_process(*c.process, domain, "");
+          c.pid = spawn_process(*c.process, domain, 0);
         } else {
           c.done = true;
           failure = what;

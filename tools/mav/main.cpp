@@ -22,6 +22,7 @@
 #include "mavstack/runtime/process.hpp"
 #include "mavstack/vehicle/vehicle_description.hpp"
 #include "alloc_command.hpp"
+#include "cli_args.hpp"
 #include "fly_command.hpp"
 #include "launch_command.hpp"
 #include "record_command.hpp"
@@ -32,6 +33,7 @@
 #include "sysid_command.hpp"
 
 namespace {
+using mavstack::tools::parse_int_in;
 constexpr int kExitConfig = 2;
 std::atomic<bool> g_stop{false};
 
@@ -111,16 +113,6 @@ bool take_option(std::vector<std::string>* args, const std::string& name, std::s
     }
   }
   return false;
-}
-
-// The value of `option` as an integer in lo..hi. @throws std::invalid_argument naming the option.
-int parse_int_in(const std::string& option, const std::string& v, long lo, long hi) {
-  char* end = nullptr;
-  const long x = std::strtol(v.c_str(), &end, 10);
-  if (v.empty() || *end != '\0' || x < lo || x > hi) {
-    throw std::invalid_argument(option + ": expected " + std::to_string(lo) + ".." + std::to_string(hi) + ", got '" + v + "'");
-  }
-  return static_cast<int>(x);
 }
 
 bool take_domain(std::vector<std::string>* args, int* domain) {

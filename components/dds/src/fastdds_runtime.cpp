@@ -419,8 +419,7 @@ struct WriterCore::Impl : public fdds::DataWriterListener {
   std::shared_ptr<LocalRoute> route;  // null: DDS only
   const msg::TypeEntry* type{nullptr};
   MatchState state;
-  std::mutex foreign_mutex;
-  std::set<frtps::rtps::GUID_t> foreign_readers;  // matched readers of another DDS implementation
+  std::atomic<int> foreign{0};  // matched readers of another DDS implementation
 
   bool dds_write(const void* sample, const frtps::rtps::Time_t& source_timestamp) {
     frtps::rtps::WriteParams params;
@@ -435,15 +434,9 @@ struct WriterCore::Impl : public fdds::DataWriterListener {
     const frtps::rtps::GUID_t reader = frtps::rtps::iHandle2GUID(s.last_subscription_handle);
     if (reader.guidPrefix.value[0] != frtps::rtps::c_VendorId_eProsima[0] ||
         reader.guidPrefix.value[1] != frtps::rtps::c_VendorId_eProsima[1]) {
-      std::lock_guard<std::mutex> lock(foreign_mutex);
-      if (s.current_count_change > 0) foreign_readers.insert(reader);
-      if (s.current_count_change < 0) foreign_readers.erase(reader);
+      foreign += s.current_count_change;
     }
     state.set(s.current_count);
-  }
-  int foreign() {
-    std::lock_guard<std::mutex> lock(foreign_mutex);
-    return static_cast<int>(foreign_readers.size());
   }
   void on_offered_incompatible_qos(fdds::DataWriter*, const fdds::OfferedIncompatibleQosStatus& s) override {
     ++state.incompatible;
@@ -650,7 +643,7 @@ std::vector<std::string> Participant::writers_short_of_foreign_readers(int count
   std::lock_guard<std::mutex> lock(impl_->mutex);
   std::vector<std::string> out;
   for (detail::WriterCore::Impl* w : impl_->writers) {
-    if (w->dds_name == w->info->dds_name && w->foreign() < count) out.push_back(w->dds_name);
+    if (w->dds_name == w->info->dds_name && w->foreign.load() < count) out.push_back(w->dds_name);
   }
   std::sort(out.begin(), out.end());
   return out;
