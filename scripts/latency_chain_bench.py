@@ -6,8 +6,8 @@ latency_chain_bench.py [--bin DIR] [--scenario FILE] [--out DIR] [--repeat N]
 In this order, on this machine: a bare Fast DDS hop (hop_latency_bench) and a bare Fast DDS ring of five
 processes shaped like the chain (hop_latency_bench --chain 5) and one shaped like the stack's dataflow
 (--shape control: the rate loop's stage also reads the plant's and the estimator's topics), each once with
-normal scheduling and once pinned and prioritized as each of deploy/deployments/sim_multi_process_rt.yaml
-and sim_multi_process_rt1.yaml places the chain's processes; then the serial-chain scenario
+normal scheduling and once pinned and prioritized as each of deploy/deployments/sim_multi_process_fifo.yaml
+and sim_multi_process_fifo_1cpu.yaml places the chain's processes; then the serial-chain scenario
 (deploy/scenarios/latency_serial.yaml: plant IMU -> estimator -> controller -> rate loop -> allocator -> plant
 at 1 kHz on the wall clock) in each deployment, recorded, then each once more without the recorder (an
 observer that costs the chain a UDP send per sample); then the bare hop and the rings again. Per hop and end
@@ -27,12 +27,12 @@ import sys
 import yaml
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-DEPLOYMENTS = ["sim_multi_process", "sim_multi_process_rt", "sim_multi_process_rt1", "sim_composed", "sim_composed_rt"]
+DEPLOYMENTS = ["sim_multi_process", "sim_multi_process_fifo", "sim_multi_process_fifo_1cpu", "sim_composed", "sim_composed_fifo"]
 CHAIN_HOPS = 4  # imu -> vehicle_state -> rate_thrust_command -> angular_accel_thrust -> rotor_command
 # The ring's stages in the chain's order: the process file each deployment entry names -> stage.
 RING_STAGES = {"plant": 0, "estimator": 1, "position_controller": 2, "rate_controller": 3, "allocator": 4}
 # Which ring each multi-process deployment is compared with (composed has no hop to compare).
-RING_OF = {"sim_multi_process": "normal", "sim_multi_process_rt": "rt", "sim_multi_process_rt1": "rt1"}
+RING_OF = {"sim_multi_process": "normal", "sim_multi_process_fifo": "rt", "sim_multi_process_fifo_1cpu": "rt1"}
 # The chain's DDS hops as the receiving process logs them when it stops (runtime's reception latency line):
 # the reader's reception time minus the writer's publish time, measured with or without a recorder.
 RECEPTIONS = [("estimator", "mavstack/imu"), ("position_controller", "mavstack/vehicle_state"),

@@ -96,6 +96,14 @@ target_link_libraries(control_nodes_test PRIVATE mavstack::builtin mavstack::run
 target_compile_definitions(control_nodes_test PRIVATE MAVSTACK_SOURCE_DIR="${MAVSTACK_SOURCE_DIR}")
 gtest_discover_tests(control_nodes_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
 
+# Lockstep without an outer loop: the rate loop's fallback answers the plant's final call, for retries 0..3.
+add_executable(lockstep_fallback_test control/lockstep_fallback_test.cpp)
+target_link_libraries(lockstep_fallback_test PRIVATE mavstack::builtin mavstack::runtime mavstack::dds mavstack::config
+  mavstack::rate_control GTest::gtest_main)
+target_include_directories(lockstep_fallback_test PRIVATE support)
+target_compile_definitions(lockstep_fallback_test PRIVATE MAVSTACK_SOURCE_DIR="${MAVSTACK_SOURCE_DIR}")
+gtest_discover_tests(lockstep_fallback_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
+
 # The trajectory service over DDS: accepted requests published as planned, bad ones rejected with a reason.
 add_executable(trajectory_service_test trajectory/trajectory_service_test.cpp)
 target_link_libraries(trajectory_service_test PRIVATE mavstack::builtin mavstack::runtime mavstack::dds mavstack::config
@@ -159,6 +167,19 @@ add_test(NAME fly_composed_equals_multi_process
           ${MAVSTACK_SOURCE_DIR}/deploy/deployments/sim_composed.yaml
           ${MAVSTACK_SOURCE_DIR}/deploy/deployments/sim_multi_process.yaml)
 set_tests_properties(fly_composed_equals_multi_process PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+# Lockstep at any load: the multi-process flight with both cores kept busy by three other processes is the
+# flight of the idle machine, bit for bit (no timeout, no fallback: a lost sample is asked for again).
+add_test(NAME fly_lockstep_identical_under_load
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/flight/check_same_lockstep.py ${mav}
+          ${CMAKE_CURRENT_SOURCE_DIR}/flight/short_lockstep.yaml 170 ${CMAKE_CURRENT_BINARY_DIR}
+          ${MAVSTACK_SOURCE_DIR}/deploy/deployments/sim_multi_process.yaml
+          ${MAVSTACK_SOURCE_DIR}/deploy/deployments/sim_multi_process.yaml --busy 3 --strict)
+# Flights complete with 0 to 3 retries, and are the same flight.
+add_test(NAME fly_lockstep_retries
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/flight/check_lockstep_retries.py ${mav}
+          ${CMAKE_CURRENT_SOURCE_DIR}/flight/short_lockstep.yaml
+          ${MAVSTACK_SOURCE_DIR}/deploy/deployments/sim_multi_process.yaml 172 0 1 2 3)
+set_tests_properties(fly_lockstep_identical_under_load fly_lockstep_retries PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
 
 # --set errors name the override as the source, with the key path, and exit 2 before anything starts.
 set(plant_process ${MAVSTACK_SOURCE_DIR}/deploy/processes/stack/plant.yaml)
@@ -193,11 +214,11 @@ add_test(NAME fly_realtime_multi_process_fifo
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/flight/check_fly.py ${mav}
           ${CMAKE_CURRENT_SOURCE_DIR}/flight/realtime_fifo_hover.yaml 108 takeoff=0.1:0.3 hover=0.1:0.3)
 set_tests_properties(fly_realtime_multi_process_fifo PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
-# And the composed stack at SCHED_FIFO (deploy/deployments/sim_composed_rt.yaml).
+# And the composed stack at SCHED_FIFO (deploy/deployments/sim_composed_fifo.yaml).
 add_test(NAME fly_realtime_composed_fifo
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/flight/check_fly.py ${mav}
           ${CMAKE_CURRENT_SOURCE_DIR}/flight/realtime_fifo_hover.yaml 109
-          --deploy ${MAVSTACK_SOURCE_DIR}/deploy/deployments/sim_composed_rt.yaml takeoff=0.1:0.3 hover=0.1:0.3)
+          --deploy ${MAVSTACK_SOURCE_DIR}/deploy/deployments/sim_composed_fifo.yaml takeoff=0.1:0.3 hover=0.1:0.3)
 set_tests_properties(fly_realtime_composed_fifo PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
 add_subdirectory(recorder)
 

@@ -1,5 +1,6 @@
-# The whole stack flying the simulated FireFly, all in one process, lockstep: plant, estimator, inversion
-# controller, rate loop, allocator, trajectory service (the paper's Fig. 3 system on one participant).
+# The whole stack flying the simulated FireFly, all in one process: plant, estimator, inversion controller,
+# rate loop, allocator, trajectory service (the paper's Fig. 3 system on one participant). Lockstep unless
+# the deployment or scenario says `clock: realtime`.
 process:
   name: sim_composed
 components:
@@ -8,7 +9,6 @@ components:
     config:
       vehicle: ../vehicles/firefly.yaml
       sim_file: ../sim/default.yaml
-      mode: lockstep
       wait_for_readers: 2        # imu readers before the clock starts: estimator and rate loop
       wait_for_pose_readers: 1   # pose readers too: the estimator
   - name: estimator
@@ -21,7 +21,6 @@ components:
     type: rate_controller
     config:
       controller_file: ../control/rate_control.yaml
-      trigger: command
   - name: allocator
     type: allocator
     config:

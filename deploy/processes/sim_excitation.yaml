@@ -11,7 +11,6 @@ components:
     config:
       vehicle: ../vehicles/firefly.yaml
       sim_file: ../sim/default.yaml
-      mode: lockstep
       wait_for_readers: 2        # imu readers before the clock starts: estimator and rate loop
       wait_for_pose_readers: 1   # pose readers too: the estimator
   - name: estimator
@@ -30,7 +29,6 @@ components:
     type: rate_controller
     config:
       controller_file: ../control/rate_control.yaml
-      trigger: command
       command_suffix: /excited   # the excited commands, not the outer loop's
   - name: allocator
     type: allocator

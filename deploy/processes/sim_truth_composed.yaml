@@ -8,7 +8,6 @@ components:
     config:
       vehicle: ../vehicles/firefly.yaml
       sim_file: ../sim/default.yaml
-      mode: lockstep
       wait_for_readers: 1        # the rate loop
   - name: state
     type: truth_state
@@ -19,7 +18,6 @@ components:
     type: rate_controller
     config:
       controller_file: ../control/rate_control.yaml
-      trigger: command           # lockstep: answer the outer loop's command with the IMU sample of its stamp
   - name: allocator
     type: allocator
     config:

@@ -15,13 +15,13 @@
 #include "mavstack/common/log.hpp"
 #include "mavstack/config/config_node.hpp"
 #include "mavstack/dds/endpoint.hpp"
+#include "mavstack/runtime/lockstep.hpp"
 #include "mavstack/sim/plant.hpp"
 #include "plant_conversions.hpp"
 
 namespace mavstack::sim {
 PlantNodeConfig load_plant_node_config(const config::ConfigNode& node) {
-  node.reject_unknown_keys({"vehicle", "sim", "sim_file", "mode", "lockstep_timeout_s", "lockstep_retries",
-                            "duration_s", "wait_for_readers", "wait_for_pose_readers", "wait_for_truth_readers",
+  node.reject_unknown_keys({"vehicle", "sim", "sim_file", "duration_s", "wait_for_readers", "wait_for_pose_readers", "wait_for_truth_readers",
                             "extra_readers", "discovery_timeout_s"});
   PlantNodeConfig c;
   c.vehicle_file = node.resolve_path(node.read_required<std::string>("vehicle"));
@@ -36,20 +36,12 @@ PlantNodeConfig load_plant_node_config(const config::ConfigNode& node) {
   } else {
     c.sim = load_sim_config(inline_sim);
   }
-  std::string mode = "lockstep";
-  node.read_optional("mode", &mode);
-  node.check(mode == "lockstep" || mode == "realtime", "mode", "expected lockstep or realtime, got '" + mode + "'");
-  c.mode = mode == "lockstep" ? ClockMode::kLockstep : ClockMode::kRealtime;
-  node.read_optional("lockstep_timeout_s", &c.lockstep_timeout_s);
-  node.read_optional("lockstep_retries", &c.lockstep_retries);
   node.read_optional("duration_s", &c.duration_s);
   node.read_optional("wait_for_readers", &c.wait_for_readers);
   node.read_optional("wait_for_pose_readers", &c.wait_for_pose_readers);
   node.read_optional("wait_for_truth_readers", &c.wait_for_truth_readers);
   node.read_optional("extra_readers", &c.extra_readers);
   node.read_optional("discovery_timeout_s", &c.discovery_timeout_s);
-  node.check(c.lockstep_timeout_s > 0.0, "lockstep_timeout_s", "must be > 0");
-  node.check(c.lockstep_retries >= 0, "lockstep_retries", "must be >= 0");
   node.check(c.duration_s >= 0.0, "duration_s", "must be >= 0 (0: until stopped)");
   node.check(c.wait_for_readers >= 0, "wait_for_readers", "must be >= 0");
   node.check(c.wait_for_pose_readers >= 0, "wait_for_pose_readers", "must be >= 0");
@@ -71,6 +63,7 @@ class PlantNode : public runtime::Component {
   PlantNode(const runtime::ComponentContext& ctx, const PlantNodeConfig& config)
       : name_(ctx.instance_name),
         config_(config),
+        clock_(ctx.clock),
         plant_(make_plant_model(config.setup.vehicle, rotors_from_geometry(*config.setup.geometry, config.setup.vehicle)),
                config.sim),
         step_ns_(static_cast<std::uint64_t>(config.sim.step_s * 1e9 + 0.5)),
@@ -100,6 +93,8 @@ class PlantNode : public runtime::Component {
                   {"sim_time_ms", sim_time_ns_.load() / 1000000},
                   {"lockstep_timeouts", timeouts_.load()},
                   {"lockstep_resends", resends_.load()},
+                  {"lockstep_final_calls", final_calls_.load()},
+                  {"lockstep_last_calls", last_calls_.load()},
                   {"overruns", overruns_.load()},
                   {"max_stall_us", max_stall_ns_.load() / 1000},
                   {"bad_commands", bad_commands_.load()},
@@ -174,20 +169,30 @@ class PlantNode : public runtime::Component {
     }
   }
 
-  // The command answering the IMU sample stamped `stamp`, re-requested on a timeout; nullopt if none came.
+  // The command answering the IMU sample stamped `stamp`, asked for again as the lockstep protocol says
+  // (runtime/lockstep.hpp); nullopt if none came before giving up (or on stop).
   std::optional<RotorCommand> await_answer(std::uint64_t stamp) {
-    for (int attempt = 0; attempt <= config_.lockstep_retries && running_; ++attempt) {
+    const runtime::LockstepRequester requester(clock_.lockstep);
+    const auto timeout = std::chrono::duration<double>(clock_.lockstep.timeout_s);
+    const std::uint64_t first_sent_ns = clock::now_ns();
+    bool final_counted = false, last_counted = false;
+    for (int resends = 0; running_;) {
       std::unique_lock<std::mutex> lock(mutex_);
-      if (cv_.wait_for(lock, std::chrono::duration<double>(config_.lockstep_timeout_s),
-                       [&] { return !running_ || (have_command_ && command_stamp_ns_ >= stamp); })) {
+      if (cv_.wait_for(lock, timeout, [&] { return !running_ || (have_command_ && command_stamp_ns_ >= stamp); })) {
         if (!running_) return std::nullopt;
         return command_;
       }
       lock.unlock();
-      if (attempt < config_.lockstep_retries) {
-        ++resends_;
-        imu_writer_.write(last_imu_);  // same sample again: the answer or the request was lost
-      }
+      const auto next = requester.next(resends, static_cast<double>(clock::now_ns() - first_sent_ns) * 1e-9);
+      if (!next) return std::nullopt;
+      ++resends;
+      ++resends_;
+      if (next->call == runtime::LockstepCall::kFinal && !final_counted) final_counted = (++final_calls_, true);
+      if (next->call == runtime::LockstepCall::kLast && !last_counted) last_counted = (++last_calls_, true);
+      // The same sample again (same stamp and number): the answer or one of its inputs was lost or is late.
+      last_imu_.lockstep_attempt(next->attempt);
+      last_imu_.lockstep_call(static_cast<std::uint8_t>(next->call));
+      imu_writer_.write(last_imu_);
     }
     return std::nullopt;
   }
@@ -205,7 +210,7 @@ class PlantNode : public runtime::Component {
     wait_for_readers(imu_writer_, config_.wait_for_readers, "imu");
     wait_for_readers(pose_writer_, config_.wait_for_pose_readers, "pose");
     wait_for_readers(truth_writer_, config_.wait_for_truth_readers, "ground_truth");
-    if (config_.mode == ClockMode::kLockstep && !command_reader_.wait_for_matched(1, config_.discovery_timeout_s)) {
+    if (clock_.mode == runtime::ClockMode::kLockstep && !command_reader_.wait_for_matched(1, config_.discovery_timeout_s)) {
       log::warn(name_, "no rotor_command writer matched: lockstep will time out on every step");
     }
     const std::uint64_t end_ns =
@@ -219,7 +224,7 @@ class PlantNode : public runtime::Component {
     while (running_ && plant_.time_ns() < end_ns) {
       RotorCommand command;
       std::uint64_t dt = step_ns_;
-      if (config_.mode == ClockMode::kLockstep) {
+      if (clock_.mode == runtime::ClockMode::kLockstep) {
         const auto answer = await_answer(last_imu_.header().stamp_ns());
         if (!running_) break;
         if (answer) {
@@ -269,6 +274,7 @@ class PlantNode : public runtime::Component {
 
   std::string name_;
   PlantNodeConfig config_;
+  runtime::ClockSettings clock_;
   Plant plant_;  // run() thread only
   std::uint64_t step_ns_;
   msg::ImuSample last_imu_;  // run() thread only
@@ -281,7 +287,7 @@ class PlantNode : public runtime::Component {
   bool imu_answered_{false};                                      // guarded by mutex_
   LatencyHistogram loop_latency_;                                 // guarded by mutex_
   std::atomic<bool> running_{true}, finished_{false};
-  std::atomic<std::uint64_t> steps_{0}, sim_time_ns_{0}, timeouts_{0}, resends_{0}, overruns_{0}, max_stall_ns_{0},
+  std::atomic<std::uint64_t> steps_{0}, sim_time_ns_{0}, timeouts_{0}, resends_{0}, final_calls_{0}, last_calls_{0}, overruns_{0}, max_stall_ns_{0},
       bad_commands_{0}, faults_{0};
   std::thread thread_;
   dds::Writer<msg::ImuSample> imu_writer_;

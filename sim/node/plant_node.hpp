@@ -7,19 +7,11 @@
 #include "mavstack/sim/sim_config.hpp"
 
 namespace mavstack::sim {
-enum class ClockMode {
-  kLockstep,  // step k is integrated when the command answering step k's IMU sample arrived
-  kRealtime,  // steps on the wall clock at the base rate with the latest command
-};
-
 /// Config of component "plant" (see deploy/processes/plant_*.yaml).
 struct PlantNodeConfig {
   std::string vehicle_file;            // vehicle: physics and the geometry plugin the allocator uses
   allocation::AllocationSetup setup;
   SimConfig sim;                       // sim (inline map) or sim_file (path): deploy/sim/default.yaml
-  ClockMode mode{ClockMode::kLockstep};
-  double lockstep_timeout_s{0.05};     // wall time to wait for the answer before re-sending the IMU sample
-  int lockstep_retries{2};             // re-sends before stepping on without an answer (a counted timeout)
   double duration_s{0.0};              // simulated time to run (s); 0: until stopped
   int wait_for_readers{1};             // the stack's imu readers to match before the clock starts
   int wait_for_pose_readers{0};        // ... and pose readers (the estimator: it initializes from the first)
@@ -33,11 +25,12 @@ PlantNodeConfig load_plant_node_config(const config::ConfigNode& node);
 /// Component "plant": DDS wrapper around Plant.
 ///   reads:  rotor_command (msg::RotorCommand)
 ///   writes: imu, pose, rotor_speeds, ground_truth; faults and lockstep timeouts in its status
-/// All stamps are the plant's simulated clock (0 at start). Lockstep: after publishing the samples of
-/// step k it waits for the rotor command stamped with step k's IMU stamp; a missing answer is re-requested
-/// by re-sending that IMU sample (lockstep_retries times, lockstep_timeout_s each), then counted as a
-/// timeout and the last command held. Real time: steps every base period on the wall clock, integrating
-/// the measured elapsed time (the plant carries remainders) and counting overruns and the longest stall.
+/// All stamps are the plant's simulated clock (0 at start). The process's clock (ComponentContext) says how
+/// it steps. Lockstep: after publishing the samples of step k it waits for the rotor command stamped with
+/// step k's IMU stamp, asking for it again by re-sending that IMU sample as runtime/lockstep.hpp describes;
+/// only when nothing answers for give_up_s does it count a lockstep timeout and hold the last command. Real
+/// time: steps every base period on the wall clock, integrating the measured elapsed time (the plant
+/// carries remainders) and counting overruns and the longest stall.
 std::unique_ptr<runtime::Component> make_plant_node(const runtime::ComponentContext& context,
                                                     const PlantNodeConfig& config);
 }  // namespace mavstack::sim

@@ -5,6 +5,9 @@
 #include "mavstack/dds/endpoint.hpp"
 #include "mavstack/msg/sensors.h"
 #include "mavstack/msg/state.h"
+#include "mavstack/runtime/step_responder.hpp"
+
+#include <mutex>
 
 namespace mavstack::sim {
 TruthStateConfig load_truth_state_config(const config::ConfigNode& node) {
@@ -17,6 +20,7 @@ class TruthStateNode : public runtime::Component {
  public:
   explicit TruthStateNode(const runtime::ComponentContext& ctx)
       : writer_(ctx.participant, "vehicle_state"),
+        answers_(writer_),
         decimated_writer_(ctx.participant, "vehicle_state_decimated"),
         reader_(ctx.participant, "ground_truth", [this](const msg::GroundTruth& g, const dds::SampleInfo&) {
           msg::VehicleState s;
@@ -28,14 +32,26 @@ class TruthStateNode : public runtime::Component {
           s.w_B(g.w_B());
           s.a_W(g.a_W());
           s.status_flags(msg::STATE_OK);
-          writer_.publish(s);
+          std::lock_guard<std::mutex> lock(mutex_);
+          if (answers_.answered(g.header().stamp_ns())) return;
+          answers_.answer(g.header().stamp_ns(), s);
           decimated_writer_.offer(s);
+        }),
+        // Lockstep: the plant asks for a step again by re-sending its IMU sample (not its ground truth); the
+        // state of that step is sent again, in case it was the sample lost.
+        imu_reader_(ctx.participant, "imu", [this](const msg::ImuSample& imu, const dds::SampleInfo&) {
+          if (imu.lockstep_attempt() == 0) return;
+          std::lock_guard<std::mutex> lock(mutex_);
+          answers_.repeat(imu.header().stamp_ns());
         }) {}
 
  private:
+  std::mutex mutex_;  // guards answers_ and decimated_writer_
   dds::Writer<msg::VehicleState> writer_;
-  dds::DecimatedWriter<msg::VehicleState> decimated_writer_;  // reader thread only
-  dds::Reader<msg::GroundTruth> reader_;
+  runtime::StepResponder<msg::VehicleState> answers_;
+  dds::DecimatedWriter<msg::VehicleState> decimated_writer_;
+  dds::Reader<msg::GroundTruth> reader_;  // readers last: destroyed first
+  dds::Reader<msg::ImuSample> imu_reader_;
 };
 }  // namespace
 

@@ -191,7 +191,7 @@ struct RateLoopRig {
 // rate_controller: u = K_w (w_cmd - (gyro - bias)) with the latest command; without a fresh command,
 // the flagged fallback with hover thrust.
 TEST(ControlNodes, RateControllerAppliesGainsToBiasCorrectedRates) {
-  RateLoopRig rig(67, "process: {name: rc, domain_id: 67}\n"
+  RateLoopRig rig(67, "process: {name: rc, domain_id: 67, clock: realtime}\n"
                       "components: [{name: rc, type: rate_controller, config: {controller: {k_w: [20, 18, 8]}}}]\n");
   ASSERT_TRUE(rig.matched());
 

@@ -8,18 +8,21 @@ Why identical: lockstep makes every step wait for its answer, and the stack answ
 inputs of that step whatever their arrival order (estimator: a pose goes in after the state of its IMU
 sample, and its IMU and pose readers get the plant's samples in write order; rate loop: IMU, command and
 state of the step). The plant starts its clock once the stack's readers, not the recorder's in their
-place, have matched. A re-sent step is answered with the same state and the same answer as before.
+place, have matched. A lost sample is asked for again (the plant re-sends the step) and every component
+answers a re-sent step with the same answer as before (components/runtime/include/mavstack/runtime/lockstep.hpp).
 
-Three things make the flights part, each a reaction to the wall clock that lockstep cannot hide; a run
-with one is told apart (plant's log, recording) and the check then falls back to closeness:
-  - a lockstep timeout: a step unanswered for lockstep_retries re-sends, the plant steps on;
-  - a rate-loop fallback: at the second re-send the rate loop answers with what it has;
+Three things would make the flights part, each a reaction to the wall clock; a run with one is told apart
+(plant's log, recording) and the check then falls back to closeness, unless --strict:
+  - a lockstep timeout: a step unanswered for give_up_s (a component of the loop gone), the plant steps on;
+  - a rate-loop fallback: on a final call with an input's writer gone, or on a last call;
   - a trajectory taken up late: it reached the controller after its start (the runner's view of simulated
     time lags, so it can send a request later than it thinks).
 Closeness: ground truth within 0.5 mm, the estimate within 1 cm (0.5 mm at 99 % of the stamps from the
 first phase on), the reference within 1e-6 m, and each phase's RMS within 2 %.
 
-check_same_lockstep.py MAV SCENARIO DOMAIN OUT_DIR DEPLOY_A DEPLOY_B"""
+check_same_lockstep.py MAV SCENARIO DOMAIN OUT_DIR DEPLOY_A DEPLOY_B [--busy N] [--strict]
+  --busy N  fly B while N busy-loop processes keep the CPUs loaded (A flies on the idle machine)
+  --strict  the flights must be identical: any departure above fails"""
 import bisect
 import json
 import os
@@ -84,14 +87,37 @@ def lockstep_timeouts(stderr):
     return int(found[-1]) if found else None
 
 
+def busy_loops(count):
+    """`count` processes that spin at normal priority until killed (each is killed after the flight)."""
+    return [subprocess.Popen([sys.executable, "-c", "import time\nend = time.time() + 900\nwhile time.time() < end: pass"])
+            for _ in range(count)]
+
+
 def main():
-    mav, scenario, domain, out_dir, deploy_a, deploy_b = sys.argv[1:7]
+    args = sys.argv[1:]
+    strict = "--strict" in args
+    if strict:
+        args.remove("--strict")
+    busy = 0
+    if "--busy" in args:
+        i = args.index("--busy")
+        busy = int(args[i + 1])
+        del args[i:i + 2]
+    mav, scenario, domain, out_dir, deploy_a, deploy_b = args[0:6]
     os.makedirs(out_dir, exist_ok=True)
     recs, results, phases, timeouts, parted = [], [], [], [], []
     for i, deploy in enumerate((deploy_a, deploy_b)):
-        rec = os.path.join(out_dir, f"same_lockstep_{i}.mcap")
-        run = subprocess.run([mav, "fly", scenario, "--deploy", deploy, "--domain", str(int(domain) + i), "--record", rec,
-                              "--json"], capture_output=True, text=True, timeout=600)
+        rec = os.path.join(out_dir, f"same_lockstep_{domain}_{i}.mcap")
+        loops = busy_loops(busy) if i == 1 else []
+        try:
+            run = subprocess.run([mav, "fly", scenario, "--deploy", deploy, "--domain", str(int(domain) + i), "--record",
+                                  rec, "--json"], capture_output=True, text=True, timeout=600)
+        finally:
+            for p in loops:
+                p.kill()
+                p.wait()
+        if loops:
+            print(f"{os.path.basename(deploy)} flown with {busy} busy processes")
         if run.returncode != 0:
             print(run.stderr[-4000:])
             print(f"FAIL: mav fly with {deploy} exited with {run.returncode}")
@@ -123,6 +149,9 @@ def main():
     identical = not parted
     print("no timeout, fallback or late trajectory: the flights must be identical" if identical else
           "the flights need only be close: " + "; ".join(parted))
+    if strict and not identical:
+        print("FAIL: --strict: the flights must be identical, but " + "; ".join(parted))
+        return 1
     failed = 0
     ok = phases[0] == phases[1] and len(phases[0]) == len(results[0]["phases"])
     print(f"{'ok  ' if ok else 'FAIL'} phase windows: {phases[0]} / {phases[1]}")

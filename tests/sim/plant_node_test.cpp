@@ -34,14 +34,17 @@ std::uint64_t counter(const runtime::ProcessResult& r, const std::string& name) 
   return 0;
 }
 
-std::string plant_yaml(int domain, const std::string& extra) {
-  return "process: {name: plant, domain_id: " + std::to_string(domain) +
+// `process_extra`: keys of `process:` (the clock), `extra`: of the plant's config.
+std::string plant_yaml(int domain, const std::string& extra, const std::string& process_extra = "clock: lockstep") {
+  return "process: {name: plant, domain_id: " + std::to_string(domain) + ", " + process_extra +
          "}\ncomponents:\n  - {name: plant, type: plant, config: {vehicle: " + kVehicle + ", sim_file: " + kSim + ", " +
          extra + "}}\n";
 }
 
-runtime::ProcessSpec plant_process(int domain, const std::string& extra) {
-  return runtime::load_process_spec(config::ConfigNode::load_string(plant_yaml(domain, extra), "plant_test.yaml"),
+runtime::ProcessSpec plant_process(int domain, const std::string& extra,
+                                   const std::string& process_extra = "clock: lockstep") {
+  return runtime::load_process_spec(
+      config::ConfigNode::load_string(plant_yaml(domain, extra, process_extra), "plant_test.yaml"),
                                     runtime::builtin_registry());
 }
 
@@ -85,7 +88,7 @@ TEST(PlantNode, LockstepMatchesTheCoreBitForBit) {
     commands.publish(c);
   });
 
-  const runtime::ProcessSpec spec = plant_process(kDomain, "mode: lockstep, duration_s: 0.5");
+  const runtime::ProcessSpec spec = plant_process(kDomain, "duration_s: 0.5");
   std::atomic<bool> stop{false};
   runtime::ProcessResult result;
   std::thread host([&] { result = runtime::run_process(spec, stop); });
@@ -140,22 +143,44 @@ TEST(PlantNode, LockstepMatchesTheCoreBitForBit) {
   }
 }
 
-TEST(PlantNode, UnansweredLockstepStepsAreResentThenCountedAsTimeouts) {
+// Nobody answers: each step is sent again as the protocol says (runtime/lockstep.hpp: requests, final
+// calls, last calls), and only after give_up_s does the plant step on, counting a timeout.
+TEST(PlantNode, UnansweredLockstepStepsAreAskedForAgainThenCountedAsTimeouts) {
   constexpr int kDomain = 75;
+  constexpr int kSteps = 10;
   dds::ParticipantOptions o;
   o.domain_id = kDomain;
   o.name = "silent_listener";
   dds::Participant p(o);
-  std::atomic<int> imu_count{0};
-  dds::Reader<msg::ImuSample> imu(p, "imu", [&](const msg::ImuSample&, const dds::SampleInfo&) { ++imu_count; });
+  std::mutex m;
+  std::map<std::uint64_t, std::vector<std::pair<int, int>>> calls;  // stamp -> (attempt, call) as received
+  dds::Reader<msg::ImuSample> imu(p, "imu", [&](const msg::ImuSample& s, const dds::SampleInfo&) {
+    std::lock_guard<std::mutex> lock(m);
+    calls[s.header().stamp_ns()].emplace_back(s.lockstep_attempt(), s.lockstep_call());
+  });
   const runtime::ProcessSpec spec = plant_process(
-      kDomain, "mode: lockstep, duration_s: 0.02, lockstep_timeout_s: 0.005, lockstep_retries: 1, discovery_timeout_s: 1");
+      kDomain, "duration_s: 0.01, discovery_timeout_s: 5",
+      "clock: lockstep, lockstep: {timeout_s: 0.005, retries: 1, fallback_after_s: 0.02, give_up_s: 0.2}");
   std::atomic<bool> stop{false};
   const runtime::ProcessResult result = runtime::run_process(spec, stop);
-  EXPECT_EQ(counter(result, "steps"), 20u);
-  EXPECT_EQ(counter(result, "lockstep_timeouts"), 20u);
-  EXPECT_EQ(counter(result, "lockstep_resends"), 20u);
+  EXPECT_EQ(counter(result, "steps"), static_cast<std::uint64_t>(kSteps));
+  EXPECT_EQ(counter(result, "lockstep_timeouts"), static_cast<std::uint64_t>(kSteps));
+  EXPECT_EQ(counter(result, "lockstep_final_calls"), static_cast<std::uint64_t>(kSteps));
+  EXPECT_EQ(counter(result, "lockstep_last_calls"), static_cast<std::uint64_t>(kSteps));
+  // Per step at least: the request, one re-sent request, a final call, a last call.
+  EXPECT_GE(counter(result, "lockstep_resends"), static_cast<std::uint64_t>(3 * kSteps));
   EXPECT_EQ(result.components.at(0).health.level, 1);
+  std::lock_guard<std::mutex> lock(m);
+  ASSERT_GE(calls.size(), static_cast<std::size_t>(kSteps));
+  for (const auto& [stamp, seen] : calls) {
+    if (stamp >= kSteps * 1000000ull) continue;  // the sample after the last step: asked for by nobody
+    ASSERT_GE(seen.size(), 4u) << stamp;
+    EXPECT_EQ(seen[0], std::make_pair(0, 0)) << stamp;  // first send: attempt 0, a request
+    EXPECT_EQ(seen[1], std::make_pair(1, 0)) << stamp;  // the one re-sent request (retries: 1)
+    EXPECT_EQ(seen[2], std::make_pair(2, 1)) << stamp;  // then final calls
+    EXPECT_EQ(seen.back().second, 2) << stamp;          // and last calls until it gave up
+    for (std::size_t i = 1; i < seen.size(); ++i) EXPECT_EQ(seen[i].first, seen[i - 1].first + 1) << stamp;
+  }
 }
 // The clock starts once the stack's readers matched, counted on top of the extra readers (a recorder):
 // a recorder's imu and pose readers do not stand in for the estimator's.
@@ -173,8 +198,9 @@ TEST(PlantNode, ExtraReadersDoNotStandInForTheStacksReaders) {
   dds::Participant recorder = participant("recorder");
   dds::Reader<msg::ImuSample> recorder_imu(recorder, "imu", count);
   dds::Reader<msg::PoseMeasurement> recorder_pose(recorder, "pose", ignore);
-  test::HostedProcess plant(plant_yaml(kDomain, "mode: realtime, duration_s: 0.2, wait_for_readers: 1, "
-                                                   "wait_for_pose_readers: 1, extra_readers: 1, discovery_timeout_s: 60"));
+  test::HostedProcess plant(plant_yaml(kDomain, "duration_s: 0.2, wait_for_readers: 1, "
+                                                   "wait_for_pose_readers: 1, extra_readers: 1, discovery_timeout_s: 60",
+                                       "clock: realtime"));
   ASSERT_TRUE(recorder_imu.wait_for_matched(1, 15.0));
   dds::Participant estimator = participant("estimator");
   dds::Reader<msg::ImuSample> estimator_imu(estimator, "imu", count);
@@ -189,7 +215,7 @@ TEST(PlantNode, ExtraReadersDoNotStandInForTheStacksReaders) {
 // Real time: the plant steps on the wall clock with whatever command it has (none here: disarmed, it
 // stays landed), integrates the measured elapsed time and finishes at the configured simulated time.
 TEST(PlantNode, RealtimeModeRunsOnTheWallClockWithoutAnswers) {
-  const runtime::ProcessSpec spec = plant_process(76, "mode: realtime, duration_s: 0.3, wait_for_readers: 0");
+  const runtime::ProcessSpec spec = plant_process(76, "duration_s: 0.3, wait_for_readers: 0", "clock: realtime");
   std::atomic<bool> stop{false};
   const runtime::ProcessResult result = runtime::run_process(spec, stop);
   EXPECT_TRUE(result.components.at(0).health.finished);

@@ -28,6 +28,7 @@
 #include "mavstack/msg/trajectory.h"
 #include "mavstack/recorder/recorder.hpp"
 #include "mavstack/runtime/deployment.hpp"
+#include "mavstack/runtime/lockstep.hpp"
 #include "mavstack/sim/sim_config.hpp"
 #include "mavstack/vehicle/vehicle_description.hpp"
 #include "mavstack/trajectory/trajectory_request_config.hpp"
@@ -52,7 +53,8 @@ struct Scenario {
   // Overrides of the deployment's configs; empty: as the deployment has them.
   std::string vehicle;                   // every component's `vehicle` (absolute path)
   std::optional<std::uint64_t> seed;     // the plant's noise seed
-  std::string mode;                      // lockstep or realtime
+  std::string mode;                      // the deployment's clock: lockstep or realtime
+  std::string lockstep;                  // the lockstep protocol's settings laid over the deployment's (flow map)
   std::optional<std::string> sim_yaml;   // laid over the plant's sim config (sensors, wind, faults)
   std::vector<std::string> sets;         // raw COMPONENT.KEY=VALUE overrides
 };
@@ -60,7 +62,7 @@ struct Scenario {
 Scenario load_scenario(const config::ConfigNode& root) {
   root.reject_unknown_keys({"scenario", "phases"});
   const config::ConfigNode head = root.child("scenario");
-  head.reject_unknown_keys({"name", "deployment", "timeout_s", "vehicle", "seed", "mode", "sim", "set"});
+  head.reject_unknown_keys({"name", "deployment", "timeout_s", "vehicle", "seed", "mode", "lockstep", "sim", "set"});
   Scenario s;
   s.name = head.read_required<std::string>("name");
   head.check(!s.name.empty() && s.name.size() <= 64, "name", "must be 1 to 64 characters (FlightPhase.scenario)");
@@ -75,6 +77,11 @@ Scenario load_scenario(const config::ConfigNode& root) {
   if (head.has("mode")) {
     s.mode = head.read_required<std::string>("mode");
     head.check(s.mode == "lockstep" || s.mode == "realtime", "mode", "expected lockstep or realtime, got '" + s.mode + "'");
+  }
+  if (head.has("lockstep")) {
+    runtime::LockstepSettings check;  // validated here, so that its errors name this file and line
+    runtime::read_lockstep_settings(head.child("lockstep"), &check);
+    s.lockstep = head.child("lockstep").to_flow_yaml();
   }
   if (head.has("sim")) {
     // Validated here, over the defaults, so that its errors name this file and line.
@@ -167,22 +174,12 @@ std::vector<std::string> deployment_overrides(const Scenario& s, bool recording)
         sets.push_back(c.name + ".wait_for_truth_readers=1");
         if (recording) sets.push_back(c.name + ".extra_readers=1");
         if (s.seed) sets.push_back(c.name + ".sim.seed=" + std::to_string(*s.seed));
-        if (!s.mode.empty()) sets.push_back(c.name + ".mode=" + s.mode);
         if (s.sim_yaml) sets.push_back(c.name + ".sim=" + *s.sim_yaml);
-      }
-      // Lockstep: the rate loop answers each command with its IMU sample; real time: it runs on every sample.
-      if (c.type == "rate_controller" && !s.mode.empty()) {
-        sets.push_back(c.name + ".trigger=" + std::string(s.mode == "lockstep" ? "command" : "imu"));
-      }
-      // Lockstep: the estimator's inputs in write order (the same flight in every deployment); real time:
-      // each on its own delivery thread (lower latency; there is no one flight to reproduce).
-      if (c.type == "estimator" && !s.mode.empty()) {
-        sets.push_back(c.name + ".ordered_inputs=" + std::string(s.mode == "lockstep" ? "true" : "false"));
       }
     }
   }
-  if (!plant && (s.seed || !s.mode.empty() || s.sim_yaml)) {
-    throw std::invalid_argument("scenario sets seed, mode or sim, but " + s.deployment + " has no plant");
+  if (!plant && (s.seed || s.sim_yaml)) {
+    throw std::invalid_argument("scenario sets seed or sim, but " + s.deployment + " has no plant");
   }
   if (!s.vehicle.empty()) sets.push_back("*.vehicle=" + s.vehicle);
   sets.insert(sets.end(), s.sets.begin(), s.sets.end());
@@ -198,11 +195,15 @@ std::vector<std::string> deployment_overrides(const Scenario& s, bool recording)
 
 int run_fly(const std::vector<std::string>& in, const std::atomic<bool>& stop) {
   std::vector<std::string> args = in;
-  std::string deploy_override, domain_text, record_path;
+  std::string deploy_override, domain_text, record_path, lockstep_override;
   bool json = false, check_only = false;
   for (std::size_t i = 0; i < args.size();) {
-    if ((args[i] == "--deploy" || args[i] == "--domain" || args[i] == "--record") && i + 1 < args.size()) {
-      (args[i] == "--deploy" ? deploy_override : args[i] == "--domain" ? domain_text : record_path) = args[i + 1];
+    if ((args[i] == "--deploy" || args[i] == "--domain" || args[i] == "--record" || args[i] == "--lockstep") &&
+        i + 1 < args.size()) {
+      (args[i] == "--deploy"   ? deploy_override
+       : args[i] == "--domain" ? domain_text
+       : args[i] == "--record" ? record_path
+                               : lockstep_override) = args[i + 1];
       args.erase(args.begin() + static_cast<long>(i), args.begin() + static_cast<long>(i) + 2);
     } else if (args[i] == "--json" || args[i] == "--check") {
       (args[i] == "--json" ? json : check_only) = true;
@@ -214,6 +215,8 @@ int run_fly(const std::vector<std::string>& in, const std::atomic<bool>& stop) {
   if (args.size() != 1) {
     std::fprintf(stderr,
                  "usage: mav fly SCENARIO.yaml [--deploy DEPLOY.yaml] [--domain N] [--record FILE.mcap] [--json] [--check]\n"
+                 "               [--lockstep '{retries: 0, ...}']\n"
+                 "  --lockstep  the lockstep protocol's settings, laid over the scenario's and the deployment's\n"
                  "  --check  validate the scenario, its trajectory files and its deployment with the overrides; fly nothing\n");
     return kExitConfig;
   }
@@ -225,6 +228,15 @@ int run_fly(const std::vector<std::string>& in, const std::atomic<bool>& stop) {
     return kExitConfig;
   }
   if (!deploy_override.empty()) scenario.deployment = deploy_override;
+  if (!lockstep_override.empty()) {
+    try {
+      runtime::LockstepSettings check;
+      runtime::read_lockstep_settings(config::ConfigNode::load_string(lockstep_override, "--lockstep"), &check);
+    } catch (const config::ConfigError& e) {
+      std::fprintf(stderr, "%s\n", e.what());
+      return kExitConfig;
+    }
+  }
   std::vector<std::string> sets;
   try {
     sets = deployment_overrides(scenario, !record_path.empty());
@@ -312,6 +324,10 @@ int run_fly(const std::vector<std::string>& in, const std::atomic<bool>& stop) {
     launch_argv.push_back("--set");
     launch_argv.push_back(t);
   }
+  // The scenario's clock, for every process of the deployment (each component reads it from its context).
+  if (!scenario.mode.empty()) launch_argv.insert(launch_argv.end(), {"--clock", scenario.mode});
+  if (!scenario.lockstep.empty()) launch_argv.insert(launch_argv.end(), {"--lockstep", scenario.lockstep});
+  if (!lockstep_override.empty()) launch_argv.insert(launch_argv.end(), {"--lockstep", lockstep_override});
   const pid_t launcher = spawn_self(launch_argv, true);
   const auto wall_end = std::chrono::steady_clock::now() + std::chrono::duration<double>(scenario.timeout_s);
   const auto wait_for = [&](std::unique_lock<std::mutex>& lock, auto predicate, double wall_s) {

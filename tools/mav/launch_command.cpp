@@ -19,6 +19,7 @@
 #include "mavstack/dds/endpoint.hpp"
 #include "mavstack/msg/status.h"
 #include "mavstack/runtime/deployment.hpp"
+#include "mavstack/runtime/lockstep.hpp"
 
 namespace mavstack::tools {
 namespace {
@@ -43,6 +44,11 @@ pid_t spawn_process(const runtime::DeployedProcess& p, int domain, int observers
     argv.push_back("--observers");
     argv.push_back(std::to_string(observers));
   }
+  // The clock as the deployment resolved it (process file, deployment, command line): every process the same.
+  argv.push_back("--clock");
+  argv.push_back(runtime::to_string(p.spec.clock.mode));
+  argv.push_back("--lockstep");
+  argv.push_back(runtime::lockstep_flow_yaml(p.spec.clock.lockstep));
   if (p.scheduling.realtime_priority) {
     argv.push_back("--realtime-priority");
     argv.push_back(std::to_string(p.spec.realtime_priority));
@@ -69,11 +75,15 @@ std::string exit_text(int status) {
 
 int run_launch(const std::vector<std::string>& in, const std::atomic<bool>& stop) {
   std::vector<std::string> args = in;
-  std::string host, domain_text, observers_text;
+  std::string host, domain_text, observers_text, clock_text;
+  std::vector<std::string> lockstep_texts;  // laid over the deployment's in order (a scenario's, then --lockstep)
   std::vector<runtime::ConfigOverride> overrides;
   for (std::size_t i = 0; i + 1 < args.size();) {
-    if (args[i] == "--host" || args[i] == "--domain" || args[i] == "--set" || args[i] == "--observers") {
-      if (args[i] == "--set") {
+    if (args[i] == "--host" || args[i] == "--domain" || args[i] == "--set" || args[i] == "--observers" ||
+        args[i] == "--clock" || args[i] == "--lockstep") {
+      if (args[i] == "--lockstep") {
+        lockstep_texts.push_back(args[i + 1]);
+      } else if (args[i] == "--set") {
         try {
           overrides.push_back(runtime::parse_override(args[i + 1]));
         } catch (const std::invalid_argument& e) {
@@ -81,7 +91,10 @@ int run_launch(const std::vector<std::string>& in, const std::atomic<bool>& stop
           return kExitConfig;
         }
       } else {
-        (args[i] == "--host" ? host : args[i] == "--domain" ? domain_text : observers_text) = args[i + 1];
+        (args[i] == "--host"     ? host
+         : args[i] == "--domain" ? domain_text
+         : args[i] == "--clock"  ? clock_text
+                                 : observers_text) = args[i + 1];
       }
       args.erase(args.begin() + static_cast<long>(i), args.begin() + static_cast<long>(i) + 2);
     } else {
@@ -90,7 +103,7 @@ int run_launch(const std::vector<std::string>& in, const std::atomic<bool>& stop
   }
   if (args.size() != 1) {
     std::fprintf(stderr, "usage: mav launch DEPLOY.yaml [--host NAME] [--domain N] [--observers N] "
-                         "[--set COMPONENT.KEY=VALUE ...]\n");
+                         "[--set COMPONENT.KEY=VALUE ...] [--clock lockstep|realtime] [--lockstep '{retries: 0, ...}']\n");
     return kExitConfig;
   }
   int observers = 0;
@@ -106,6 +119,10 @@ int run_launch(const std::vector<std::string>& in, const std::atomic<bool>& stop
     std::vector<const runtime::ProcessSpec*> specs;
     for (const auto& p : deployment.processes) specs.push_back(&p.spec);
     runtime::check_overrides_applied(overrides, specs);
+    for (auto& p : deployment.processes) {
+      runtime::apply_clock_options(clock_text, "", &p.spec.clock);
+      for (const auto& t : lockstep_texts) runtime::apply_clock_options("", t, &p.spec.clock);
+    }
   } catch (const config::ConfigError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kExitConfig;

@@ -54,6 +54,7 @@ int usage(std::FILE* out, int code) {
                "  fly SCENARIO.yaml [--deploy D.yaml] [--domain N] [--record F.mcap] [--json]  fly a scenario, print tracking errors\n"
                "  launch DEPLOY.yaml [--host H] [--domain N] [--observers N] [--set C.KEY=V ...]  start a deployment's processes\n"
                "  run PROCESS.yaml [--domain N] [--profile P] [--realtime-priority 0..99] [--cpus 0,1] [--observers N]\n"
+               "      [--clock lockstep|realtime] [--lockstep '{retries: 0, ...}']  (the clock of every component)\n"
                "      [--set C.KEY=V ...]  host the components of a process file (--realtime-priority: SCHED_FIFO,\n"
                "      0: normal scheduling; --cpus: the CPUs its threads may run on; --observers: start the components\n"
                "      once every writer has matched N readers of another DDS implementation, e.g. `mav record`)\n"
@@ -130,6 +131,9 @@ int cmd_run(std::vector<std::string> args) {
   int priority = -1;
   int observers = -1;
   std::vector<int> cpus;
+  std::string clock_text, lockstep_text;
+  take_option(&args, "--clock", &clock_text);
+  take_option(&args, "--lockstep", &lockstep_text);
   try {
     std::string text;
     if (take_option(&args, "--realtime-priority", &text)) priority = parse_int_in("--realtime-priority", text, 0, 99);
@@ -171,6 +175,15 @@ int cmd_run(std::vector<std::string> args) {
   if (priority >= 0) spec.realtime_priority = priority;
   if (!cpus.empty()) spec.cpus = cpus;
   if (observers >= 0) spec.observers = observers;
+  try {
+    mavstack::runtime::apply_clock_options(clock_text, lockstep_text, &spec.clock);
+  } catch (const mavstack::config::ConfigError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return kExitConfig;
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "mav run: %s\n", e.what());
+    return kExitConfig;
+  }
   install_signal_handlers();
   try {
     const auto result = mavstack::runtime::run_process(spec, g_stop);

@@ -10,6 +10,7 @@
 #include "mavstack/common/log.hpp"
 #include "mavstack/config/config_node.hpp"
 #include "mavstack/dds/endpoint.hpp"
+#include "mavstack/runtime/step_responder.hpp"
 
 namespace mavstack::allocation {
 AllocationNodeConfig load_allocation_node_config(const config::ConfigNode& node) {
@@ -27,6 +28,7 @@ class AllocationNode : public runtime::Component {
       : name_(ctx.instance_name),
         core_(make_allocator(config.setup)),
         output_writer_(ctx.participant, "rotor_command"),
+        answers_(output_writer_),
         failure_reader_(ctx.participant, "rotor_failures",
                         [this](const msg::RotorFailureSet& f, const dds::SampleInfo&) { on_failures(f); }),
         input_reader_(ctx.participant, "angular_accel_thrust",
@@ -56,6 +58,8 @@ class AllocationNode : public runtime::Component {
   }
 
   void on_input(const msg::AngularAccelThrust& u) {
+    // An input sent again (lockstep: the plant asked for its step again) gets the same rotor command.
+    if (answers_.repeat(u.header().stamp_ns())) return;
     {
       std::lock_guard<std::mutex> lock(mutex_);
       if (pending_) {
@@ -69,7 +73,7 @@ class AllocationNode : public runtime::Component {
     if (r.saturated) ++saturated_;
     attainable_ = r.attainable_axes;
     msg::RotorCommand out = to_msg(r, core_.rotor_count(), u);
-    output_writer_.publish(out);
+    answers_.answer(u.header().stamp_ns(), out);
     ++allocations_;
   }
 
@@ -79,6 +83,7 @@ class AllocationNode : public runtime::Component {
   std::optional<std::vector<bool>> pending_;  // guarded by mutex_
   std::atomic<std::uint64_t> allocations_{0}, saturated_{0}, failure_sets_{0}, attainable_{15};
   dds::Writer<msg::RotorCommand> output_writer_;
+  runtime::StepResponder<msg::RotorCommand> answers_;  // input thread only
   dds::Reader<msg::RotorFailureSet> failure_reader_;  // readers last: destroyed first
   dds::Reader<msg::AngularAccelThrust> input_reader_;
 };

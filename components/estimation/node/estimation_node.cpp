@@ -13,12 +13,14 @@
 #include "mavstack/estimation/ekf.hpp"
 #include "mavstack/msg/status.h"
 #include "mavstack/runtime/process.hpp"
+#include "mavstack/runtime/step_responder.hpp"
 
 namespace mavstack::estimation {
 EstimationNodeConfig load_estimation_node_config(const config::ConfigNode& node) {
   EstimationNodeConfig c;
   c.ekf = load_ekf_config(node, {"ordered_inputs"});
-  node.read_optional("ordered_inputs", &c.ordered_inputs);
+  bool ordered = false;
+  if (node.read_optional("ordered_inputs", &ordered)) c.ordered_inputs = ordered;
   return c;
 }
 
@@ -27,8 +29,10 @@ class EstimationNode : public runtime::Component {
  public:
   EstimationNode(const runtime::ComponentContext& ctx, const EstimationNodeConfig& config)
       : name_(ctx.instance_name),
+        ordered_(config.ordered_inputs.value_or(ctx.clock.mode == runtime::ClockMode::kLockstep)),
         core_(config.ekf),
         state_writer_(ctx.participant, "vehicle_state"),
+        state_answers_(state_writer_),
         decimated_writer_(ctx.participant, "vehicle_state_decimated"),
         reset_reader_(ctx.participant, "reset_request", [this](const msg::ResetRequest& r, const dds::SampleInfo&) {
           const std::string target = r.component_name().to_string();
@@ -40,12 +44,12 @@ class EstimationNode : public runtime::Component {
           log::warn(name_, "reset on request " + std::to_string(r.request_id()) + ": re-initializing from the next poses");
         }),
         pose_reader_(ctx.participant, "pose",
-                     [this, ordered = config.ordered_inputs](const msg::PoseMeasurement& p, const dds::SampleInfo&) {
+                     [this](const msg::PoseMeasurement& p, const dds::SampleInfo&) {
           // Unordered (data sharing), this reader has a DDS thread of its own: one real-time priority below
           // the process's, a pose update waits until the chain sharing its CPU has answered the IMU sample.
           // Ordered, it shares the imu reader's thread; composed, it runs in the plant's: both keep theirs.
           static thread_local bool scheduled = false;
-          if (!ordered && !scheduled && !dds::in_local_delivery()) {
+          if (!ordered_ && !scheduled && !dds::in_local_delivery()) {
             scheduled = true;
             runtime::lower_thread_realtime_priority();
           }
@@ -53,28 +57,23 @@ class EstimationNode : public runtime::Component {
           if (held_poses_.size() == kMaxHeldPoses) held_poses_.erase(held_poses_.begin());
           held_poses_.push_back(to_core(p));
           fuse_held_poses();
-        }, inputs(config)),
+        }, inputs(ordered_)),
         imu_reader_(ctx.participant, "imu", [this](const msg::ImuSample& imu, const dds::SampleInfo&) {
           const ImuInput input = to_core(imu);
-          bool repeat = false;
+          // The plant asks for a step again when its answer is late: the state first published for it, not
+          // one that has since taken in a pose, so a re-sent step changes nothing. imu callbacks never run
+          // concurrently: only this one touches state_ and state_answers_ (written outside the lock).
+          if (state_answers_.repeat(input.stamp_ns)) return;
           {
             std::lock_guard<std::mutex> lock(mutex_);
-            // The plant re-sends a step's sample when its answer is late: answer with the state first
-            // published for it, not one that has since taken in a pose, so a late answer changes nothing.
-            repeat = published_imu_stamp_ns_ == input.stamp_ns;
-            if (!repeat) last_state_ = to_msg(core_.add_imu(input), imu.header());
+            state_ = to_msg(core_.add_imu(input), imu.header());
           }
-          // imu callbacks never run concurrently: only this one touches last_state_
-          if (repeat) {
-            state_writer_.write(last_state_);  // same sample, same number
-          } else {
-            state_writer_.publish(last_state_);
-            decimated_writer_.offer(last_state_);  // after the loop's own state: not in its latency
-          }
+          state_answers_.answer(input.stamp_ns, state_);
+          decimated_writer_.offer(state_);  // after the loop's own state: not in its latency
           std::lock_guard<std::mutex> lock(mutex_);
           published_imu_stamp_ns_ = input.stamp_ns;
           fuse_held_poses();
-        }, inputs(config)) {}
+        }, inputs(ordered_)) {}
 
   runtime::ComponentHealth health() const override {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -95,6 +94,7 @@ class EstimationNode : public runtime::Component {
 
  private:
   std::string name_;
+  bool ordered_;
   // A pose stamped t goes to the filter once the state of the IMU sample stamped t (or the first after t) has
   // been published, whether the pose arrived before or after that sample (the plant sends both at once):
   // the states, and with them a lockstep flight, do not depend on which of the two topics DDS delivered
@@ -112,9 +112,9 @@ class EstimationNode : public runtime::Component {
 
   // Ordered: the plant writes pose k before IMU k + 1, and the IMU and pose readers here get them in that
   // order, so pose k is fused before state k + 1 also across processes (see fuse_held_poses).
-  static dds::EndpointOptions inputs(const EstimationNodeConfig& config) {
+  static dds::EndpointOptions inputs(bool ordered) {
     dds::EndpointOptions o;
-    o.in_write_order = config.ordered_inputs;
+    o.in_write_order = ordered;
     return o;
   }
   static constexpr std::size_t kMaxHeldPoses = 64;  // a few seconds of 20 Hz poses without IMU
@@ -122,8 +122,9 @@ class EstimationNode : public runtime::Component {
   PoseImuEkf core_;
   std::vector<PoseInput> held_poses_;  // in arrival order (= stamp order from one source)
   std::optional<std::uint64_t> published_imu_stamp_ns_;  // of the newest state published
-  msg::VehicleState last_state_;                          // that state
+  msg::VehicleState state_;                               // imu thread only: the state being answered
   dds::Writer<msg::VehicleState> state_writer_;
+  runtime::StepResponder<msg::VehicleState> state_answers_;  // imu thread only
   dds::DecimatedWriter<msg::VehicleState> decimated_writer_;  // imu thread only
   dds::Reader<msg::ResetRequest> reset_reader_;
   dds::Reader<msg::PoseMeasurement> pose_reader_;  // readers last: destroyed first

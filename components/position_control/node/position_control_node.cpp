@@ -6,6 +6,7 @@
 #include "mavstack/common/log.hpp"
 #include "mavstack/dds/endpoint.hpp"
 #include "mavstack/position_control/inversion_controller.hpp"
+#include "mavstack/runtime/step_responder.hpp"
 #include "position_control_conversions.hpp"
 #include "trajectory_conversions.hpp"
 
@@ -17,6 +18,7 @@ class PositionControlNode : public runtime::Component {
       : name_(ctx.instance_name),
         core_(config),
         command_writer_(ctx.participant, "rate_thrust_command"),
+        command_answers_(command_writer_),
         reference_writer_(ctx.participant, "controller_reference"),
         trajectory_reader_(ctx.participant, "trajectory",
                            [this](const msg::Trajectory& t, const dds::SampleInfo&) { on_trajectory(t); }),
@@ -50,6 +52,8 @@ class PositionControlNode : public runtime::Component {
   }
 
   void on_state(const msg::VehicleState& state) {
+    // A state sent again (lockstep: the plant asked for its step again) gets the command computed for it.
+    if (command_answers_.repeat(state.header().stamp_ns())) return;
     {
       // A trajectory takes over at its start time, not on arrival: until then the current reference holds,
       // so when a trajectory arrives (wall time) does not change a lockstep flight (simulated time).
@@ -62,7 +66,7 @@ class PositionControlNode : public runtime::Component {
     const PositionCommand command = core_.update(input, reference);
     if (command.has(kFallback)) ++fallbacks_;
     msg::RateThrustCommand out = to_msg(command, state.header());
-    command_writer_.publish(out);
+    command_answers_.answer(state.header().stamp_ns(), out);
     // After the command: the reference is for recordings and must not delay the loop.
     const std::uint64_t flying = (active_ && !command.has(kNoTrajectory)) ? active_->trajectory_id : 0;
     msg::ControllerReference ref = to_reference_msg(command, input, state.header(), flying);
@@ -77,6 +81,7 @@ class PositionControlNode : public runtime::Component {
   std::shared_ptr<const trajectory::StampedTrajectory> pending_;  // guarded by slot_mutex_
   std::atomic<std::uint64_t> updates_{0}, fallbacks_{0}, trajectories_{0}, rejected_{0};
   dds::Writer<msg::RateThrustCommand> command_writer_;
+  runtime::StepResponder<msg::RateThrustCommand> command_answers_;  // state thread only
   dds::Writer<msg::ControllerReference> reference_writer_;
   dds::Reader<msg::Trajectory> trajectory_reader_;  // readers last: destroyed first
   dds::Reader<msg::VehicleState> state_reader_;

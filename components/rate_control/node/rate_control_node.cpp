@@ -10,6 +10,8 @@
 #include "mavstack/config/config_node.hpp"
 #include "mavstack/dds/endpoint.hpp"
 #include "mavstack/rate_control/rate_controller.hpp"
+#include "mavstack/runtime/lockstep.hpp"
+#include "mavstack/runtime/step_responder.hpp"
 #include "rate_control_conversions.hpp"
 
 namespace mavstack::rate_control {
@@ -23,10 +25,11 @@ RateControlNodeConfig load_rate_control_node_config(const config::ConfigNode& no
     const std::string path = node.resolve_path(node.read_required<std::string>("controller_file"));
     c.controller = load_rate_controller_config(config::ConfigNode::load_file(path));
   }
-  std::string trigger = "imu";
-  node.read_optional("trigger", &trigger);
-  node.check(trigger == "imu" || trigger == "command", "trigger", "expected imu or command, got '" + trigger + "'");
-  c.trigger = trigger == "imu" ? RateTrigger::kImu : RateTrigger::kCommand;
+  std::string trigger;
+  if (node.read_optional("trigger", &trigger)) {
+    node.check(trigger == "imu" || trigger == "command", "trigger", "expected imu or command, got '" + trigger + "'");
+    c.trigger = trigger == "imu" ? RateTrigger::kImu : RateTrigger::kCommand;
+  }
   node.read_optional("command_suffix", &c.command_suffix);
   node.check(c.command_suffix.empty() || c.command_suffix.front() == '/', "command_suffix", "must start with '/'");
   return c;
@@ -36,10 +39,12 @@ namespace {
 class RateControlNode : public runtime::Component {
  public:
   RateControlNode(const runtime::ComponentContext& ctx, const RateControlNodeConfig& config)
-      : trigger_(config.trigger),
+      : trigger_(config.trigger.value_or(ctx.clock.mode == runtime::ClockMode::kLockstep ? RateTrigger::kCommand
+                                                                                             : RateTrigger::kImu)),
         core_(config.controller),
         watchdog_(config.controller),
         output_writer_(ctx.participant, "angular_accel_thrust"),
+        answers_(output_writer_),
         command_reader_(ctx.participant, "rate_thrust_command",
                         [this](const msg::RateThrustCommand& c, const dds::SampleInfo&) { on_command(c); },
                         dds::EndpointOptions{config.command_suffix, ""}),
@@ -72,18 +77,19 @@ class RateControlNode : public runtime::Component {
   void on_imu(const msg::ImuSample& imu) {
     std::lock_guard<std::mutex> lock(mutex_);
     const std::uint64_t stamp = imu.header().stamp_ns();
-    if (trigger_ == RateTrigger::kImu) return compute_locked(imu);
-    resends_ = last_imu_stamp_ == stamp ? resends_ + 1 : 0;  // the plant asks again for this step
-    last_imu_stamp_ = stamp;
-    recent_imu_[next_imu_++ % recent_imu_.size()] = imu;
-    // A silent outer loop or a lost state is answered with what there is at the second re-send (the plant
-    // re-sends lockstep_retries times, 2 by default, then steps on); never earlier, which would race the
-    // command or the state of this very step.
-    if (resends_ >= 2 && !answered_locked(stamp)) return compute_locked(imu);
     // Answered, and asked again: the answer was lost (best effort) or is late; the same answer again.
-    if (resends_ >= 1 && last_output_stamp_ == stamp) {
-      output_writer_.write(last_output_);  // same sample, same number
-      return;
+    if (answers_.repeat(stamp)) return;
+    if (trigger_ == RateTrigger::kImu) return compute_locked(imu);
+    // A re-send of a step whose first send was lost is that step's sample too.
+    if (next_imu_ == 0 || recent_imu_[(next_imu_ - 1) % recent_imu_.size()].header().stamp_ns() != stamp) {
+      recent_imu_[next_imu_++ % recent_imu_.size()] = imu;
+    }
+    // A silent outer loop or estimator is answered with what there is when the plant says so (lockstep.hpp),
+    // never earlier, which would race the command or the state of this very step.
+    const auto call = static_cast<runtime::LockstepCall>(imu.lockstep_call());
+    if (call != runtime::LockstepCall::kRequest && !answers_.answered(stamp) &&
+        runtime::answer_with_fallback(call, command_reader_.matched() > 0 && state_reader_.matched() > 0)) {
+      return compute_locked(imu);
     }
     answer_if_complete_locked();
   }
@@ -100,7 +106,7 @@ class RateControlNode : public runtime::Component {
     }
   }
 
-  bool answered_locked(std::uint64_t stamp) const { return last_output_stamp_ && stamp <= *last_output_stamp_; }
+  bool answered_locked(std::uint64_t stamp) const { return answers_.answered(stamp); }
 
   void compute_locked(const msg::ImuSample& imu) {
     const std::uint64_t stamp = imu.header().stamp_ns();
@@ -109,9 +115,8 @@ class RateControlNode : public runtime::Component {
     const RateOutput out = core_.update(selected.command, corrected_rates(imu, terms_));
     const bool fallback = selected.fallback() || out.fallback;
     if (fallback) ++fallbacks_;
-    last_output_ = to_msg(out, imu.header(), fallback);
-    output_writer_.publish(last_output_);
-    last_output_stamp_ = stamp;
+    msg::AngularAccelThrust answer = to_msg(out, imu.header(), fallback);
+    answers_.answer(stamp, answer);
     ++updates_;
   }
 
@@ -122,14 +127,11 @@ class RateControlNode : public runtime::Component {
   StampedRateCommand command_;
   EstimatorTerms terms_;
   std::optional<std::uint64_t> terms_stamp_;  // stamp of the state terms_ came from
-  std::optional<std::uint64_t> last_imu_stamp_;  // command trigger: a repeat is the plant re-sending its step
-  int resends_{0};
   std::array<msg::ImuSample, 16> recent_imu_{};  // command trigger: the samples awaiting their answer
   std::size_t next_imu_{0};
-  std::optional<std::uint64_t> last_output_stamp_;  // none yet (stamp 0 is a valid first step)
-  msg::AngularAccelThrust last_output_;             // the answer stamped last_output_stamp_
   std::atomic<std::uint64_t> updates_{0}, fallbacks_{0};
   dds::Writer<msg::AngularAccelThrust> output_writer_;
+  runtime::StepResponder<msg::AngularAccelThrust> answers_;  // guarded by mutex_
   dds::Reader<msg::RateThrustCommand> command_reader_;  // readers last: destroyed first
   dds::Reader<msg::VehicleState> state_reader_;
   dds::Reader<msg::ImuSample> imu_reader_;

@@ -1,5 +1,6 @@
 #pragma once
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "mavstack/rate_control/rate_controller_config.hpp"
@@ -14,10 +15,11 @@ enum class RateTrigger {
 };
 
 /// Config of component "rate_controller": controller (the keys of deploy/control/rate_control.yaml,
-/// inline) or controller_file (path), and trigger (imu | command, default imu).
+/// inline) or controller_file (path), and trigger (imu | command; unset: as the process's clock needs,
+/// command in lockstep, imu in real time; set it only for the serial-chain latency benchmark).
 struct RateControlNodeConfig {
   RateControllerConfig controller;
-  RateTrigger trigger{RateTrigger::kImu};
+  std::optional<RateTrigger> trigger;
   std::string command_suffix;  // reads rate_thrust_command + this (e.g. "/excited" behind the excitation)
 };
 RateControlNodeConfig load_rate_control_node_config(const config::ConfigNode& node);
@@ -28,6 +30,8 @@ RateControlNodeConfig load_rate_control_node_config(const config::ConfigNode& no
 ///   writes: angular_accel_thrust (msg::AngularAccelThrust), stamped with the IMU sample used
 /// A stale, missing or non-finite command gives the watchdog's fallback (levelling, hover thrust),
 /// flagged CONTROL_FALLBACK. The core is called under one mutex (readers run on their own threads).
+/// Each IMU stamp is answered once (runtime::StepResponder). Command trigger: a lockstep final call
+/// answers with the fallback when the outer loop or the estimator has no live writer, a last call always.
 std::unique_ptr<runtime::Component> make_rate_control_node(const runtime::ComponentContext& context,
                                                            const RateControlNodeConfig& config);
 }  // namespace mavstack::rate_control

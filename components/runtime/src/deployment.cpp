@@ -12,7 +12,7 @@ Deployment load_deployment(const config::ConfigNode& root, const ComponentRegist
   Deployment d;
   d.file = root.file();
   const config::ConfigNode head = root.child("deployment");
-  head.reject_unknown_keys({"name", "domain_id", "discovery_timeout_s"});
+  head.reject_unknown_keys({"name", "domain_id", "discovery_timeout_s", "clock", "lockstep"});
   d.name = head.read_required<std::string>("name");
   head.read_optional("domain_id", &d.domain_id);
   head.check(d.domain_id >= -1 && d.domain_id <= 232, "domain_id", "must be in 0..232");
@@ -41,6 +41,12 @@ Deployment load_deployment(const config::ConfigNode& root, const ComponentRegist
     dp.start = start == "immediately" ? StartOrder::kImmediately : StartOrder::kAfterDiscovery;
     dp.spec = load_process_file(dp.file, registry, overrides);
     dp.scheduling = read_scheduling(p, &dp.spec);
+    read_clock_settings(head, &dp.spec.clock);  // the deployment's clock, where it gives one, for every process
+    if (!d.processes.empty() && dp.spec.clock.mode != d.processes.front().spec.clock.mode) {
+      p.fail("process '" + dp.spec.name + "' runs on the " + to_string(dp.spec.clock.mode) + " clock, '" +
+             d.processes.front().spec.name + "' on the " + to_string(d.processes.front().spec.clock.mode) +
+             " clock: set `clock:` once under `deployment:`");
+    }
     p.check(names.insert(dp.spec.name).second, "file", "process name '" + dp.spec.name + "' is used twice");
     d.processes.push_back(std::move(dp));
   }

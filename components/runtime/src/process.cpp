@@ -141,7 +141,7 @@ ProcessSpec load_process_spec(const config::ConfigNode& root, const ComponentReg
   const config::ConfigNode proc = root.child("process");
   proc.reject_unknown_keys(
       {"name", "domain_id", "participant_profile", "qos_file", "duration_s", "status_period_s", "realtime_priority",
-       "cpus"});
+       "cpus", "clock", "lockstep"});
   spec.name = proc.read_required<std::string>("name");
   proc.check(is_identifier(spec.name), "name", "expected letters, digits, '_' or '-'");
   proc.read_optional("domain_id", &spec.domain_id);
@@ -153,6 +153,7 @@ ProcessSpec load_process_spec(const config::ConfigNode& root, const ComponentReg
   proc.read_optional("status_period_s", &spec.status_period_s);
   proc.check(spec.status_period_s > 0.0, "status_period_s", "must be > 0");
   read_scheduling(proc, &spec);
+  read_clock_settings(proc, &spec.clock);
 
   const config::ConfigNode list = root.child("components");
   if (!list.is_sequence() || list.size() == 0) list.fail("expected a non-empty list of components");
@@ -274,13 +275,14 @@ ProcessResult run_process(const ProcessSpec& spec, const std::atomic<bool>& stop
   std::vector<std::unique_ptr<Component>> components;
   for (const ComponentSpec& c : spec.components) {
     try {
-      components.push_back(c.entry->make(ComponentContext{c.name, spec.name, participant}, c.config.get()));
+      components.push_back(c.entry->make(ComponentContext{c.name, spec.name, participant, spec.clock}, c.config.get()));
     } catch (const std::exception& e) {
       throw std::runtime_error("component '" + c.name + "' (" + c.type + "): " + e.what());
     }
   }
   log::info(spec.name, "domain " + std::to_string(participant.domain_id()) + ", " +
-                           std::to_string(components.size()) + " component(s), QoS from " + participant.qos_file());
+                           std::to_string(components.size()) + " component(s), clock " + to_string(spec.clock.mode) +
+                           ", QoS from " + participant.qos_file());
   if (spec.observers > 0) {
     // Before start: the first samples (lockstep's first step, the first status) reach the observers too.
     const std::vector<std::string> short_of = participant.wait_for_foreign_readers(spec.observers, 10.0);

@@ -7,5 +7,4 @@ components:
     config:
       vehicle: ../../vehicles/firefly.yaml
       sim_file: ../../sim/default.yaml
-      mode: lockstep
       wait_for_readers: 1        # imu readers before the clock starts: the rate loop

@@ -7,6 +7,5 @@ components:
     config:
       vehicle: ../../vehicles/firefly.yaml
       sim_file: ../../sim/default.yaml
-      mode: lockstep
       wait_for_readers: 2        # imu readers before the clock starts: estimator and rate loop
       wait_for_pose_readers: 1   # pose readers too: the estimator

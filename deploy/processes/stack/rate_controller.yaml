@@ -5,4 +5,3 @@ components:
     type: rate_controller
     config:
       controller_file: ../../control/rate_control.yaml
-      trigger: command           # lockstep: answer the outer loop's command with the IMU sample of its stamp

@@ -10,6 +10,8 @@
 #include <utility>
 #include <vector>
 
+#include "mavstack/runtime/lockstep.hpp"
+
 namespace mavstack::config {
 class ConfigNode;
 }
@@ -39,6 +41,7 @@ struct ComponentContext {
   std::string instance_name;
   std::string process_name;
   dds::Participant& participant;
+  ClockSettings clock{};  // the process's clock: lockstep (the protocol's settings) or real time
 };
 
 /// Component types by name. load() validates a component's config before any DDS entity exists;

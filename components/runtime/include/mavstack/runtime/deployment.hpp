@@ -28,6 +28,7 @@ struct Deployment {
   std::string name;
   int domain_id{-1};                 // -1: default; passed to every process
   double discovery_timeout_s{20.0};  // wait for the immediate processes' first status at most this long
+  // `clock:` and `lockstep:` under `deployment:` are laid over every process file's (one clock for all).
   std::vector<DeployedProcess> processes;
 };
 

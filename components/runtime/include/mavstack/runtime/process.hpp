@@ -47,6 +47,7 @@ struct ProcessSpec {
   // writer on a catalog topic must have matched before the components start (up to 10 s, then a warning):
   // an observer that has matched a writer still misses its samples until the writer has matched it.
   int observers{0};
+  ClockSettings clock;         // `clock:` and `lockstep:`; every component reads it from its context
   std::vector<ComponentSpec> components;
 };
 

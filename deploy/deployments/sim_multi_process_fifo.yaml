@@ -7,7 +7,7 @@
 # For real-time flights (scenario `mode: realtime`, e.g. deploy/scenarios/latency_serial.yaml): in lockstep
 # the chain runs flat out and, at SCHED_FIFO, leaves other processes only the kernel's 5 % of these CPUs.
 deployment:
-  name: sim_multi_process_rt
+  name: sim_multi_process_fifo
 processes:
   - {file: ../processes/stack/estimator.yaml, realtime_priority: 30, cpus: [1]}
   - {file: ../processes/stack/position_controller.yaml, realtime_priority: 30, cpus: [1]}

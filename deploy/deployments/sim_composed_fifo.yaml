@@ -6,6 +6,6 @@
 # scheduling. For real-time flights only (scenario `mode: realtime`, e.g. deploy/scenarios/latency_serial.yaml):
 # in lockstep the stack runs flat out and, at SCHED_FIFO, leaves other processes only the kernel's 5 %.
 deployment:
-  name: sim_composed_rt
+  name: sim_composed_fifo
 processes:
   - {file: ../processes/sim_composed.yaml, realtime_priority: 30}
