@@ -24,7 +24,7 @@ endfunction()
 config_error_test(unknown_component_type run unknown_component_type.yaml
   "5:11: components[0].type: unknown component type 'demo_sourse' (known: demo_source, latency_monitor, ...")
 config_error_test(unknown_key run unknown_key.yaml
-  "3:3: process: unknown key 'duraton_s' (known: name, domain_id, participant_profile, qos_file, duration_s, status_period_s, realtime_priority, cpus)")
+  "3:3: process: unknown key 'duraton_s' (known: name, domain_id, participant_profile, qos_file, duration_s, status_period_s, realtime_priority, cpus, clock, lockstep)")
 config_error_test(cpus run cpus.yaml "3:9: process.cpus: CPU -1 is not a CPU number")
 config_error_test(realtime_priority run realtime_priority.yaml
   "3:22: process.realtime_priority: must be in 0..99 (0: normal scheduling, 1..99: SCHED_FIFO priority)")

@@ -65,6 +65,7 @@ struct JsonWriter {
   void write(uint64_t x) { out += '"' + std::to_string(x) + '"'; }
   void write(uint32_t x) { out += std::to_string(x); }
   void write(uint16_t x) { out += std::to_string(x); }
+  void write(uint8_t x) { out += std::to_string(x); }
   void write(bool b) { out += b ? "true" : "false"; }
   void write(StatusLevel e) { out += std::to_string(static_cast<uint32_t>(e)); }
   void write(OptimizedDerivative e) { out += std::to_string(static_cast<uint32_t>(e)); }

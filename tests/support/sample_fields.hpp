@@ -21,6 +21,7 @@
 namespace mavstack::test {
 using namespace mavstack::msg;
 using std::uint16_t;
+using std::uint8_t;
 using std::uint32_t;
 using std::uint64_t;
 using std::size_t;
@@ -28,7 +29,7 @@ using std::size_t;
 // ---- field lists, one per struct, in IDL order ----
 #define F(x) v(#x, s.x())
 template <class V> inline void fields(V& v, StampHeader& s) { F(stamp_ns); F(sample_stamp_ns); F(seq); }
-template <class V> inline void fields(V& v, ImuSample& s) { F(header); F(gyro_B); F(accel_B); }
+template <class V> inline void fields(V& v, ImuSample& s) { F(header); F(gyro_B); F(accel_B); F(lockstep_attempt); F(lockstep_call); }
 template <class V> inline void fields(V& v, PoseMeasurement& s) { F(header); F(p_W); F(q_WB); F(covariance); }
 template <class V> inline void fields(V& v, RotorSpeeds& s) {
   F(header); F(rotor_count); F(speed_raw); F(speed_unit_rad_s); F(speed_rad_s);
@@ -111,6 +112,7 @@ struct Filler {
   }
   void fill(uint32_t& x) { x = 0x80000000u + static_cast<uint32_t>(k++) * 7u; }  // above 2^31
   void fill(uint16_t& x) { x = static_cast<uint16_t>(0x8000u + (k++ % 0x7fff)); }  // above 2^15
+  void fill(uint8_t& x) { x = static_cast<uint8_t>(0x80u + (k++ % 0x7f)); }         // above 2^7
   void fill(bool& b) { b = true; ++k; }  // scalar booleans: true (false is the default)
   template <size_t N> void fill(std::array<bool, N>& a) {
     for (size_t i = 0; i < N; ++i) a[i] = (k + i) % 3 != 0;  // both values, N >= 3
