@@ -1,5 +1,10 @@
 # The DDS runtime every node uses: one participant per process, typed writers/readers, the topic table.
-add_library(mavstack_dds src/topic_catalog.cpp src/deadline_monitor.cpp src/fastdds_runtime.cpp)
+# The Fast DDS code is in src/, one file per concern (its headers stay out of include/: they cost seconds
+# per translation unit): participant, QoS text and reports, the in-process route, writer and reader cores,
+# foreign-reader counting, reception latencies, the DDS clock.
+add_library(mavstack_dds src/topic_catalog.cpp src/deadline_monitor.cpp
+  src/participant.cpp src/qos_report.cpp src/local_route.cpp src/writer_core.cpp src/reader_core.cpp
+  src/foreign_readers.cpp src/reception_latency.cpp src/dds_clock.cpp)
 add_library(mavstack::dds ALIAS mavstack_dds)
 target_include_directories(mavstack_dds PUBLIC include)
 target_link_libraries(mavstack_dds PUBLIC mavstack::idl PRIVATE mavstack::config mavstack::common fastrtps)

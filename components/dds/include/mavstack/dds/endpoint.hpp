@@ -1,5 +1,6 @@
 #pragma once
-// Typed writers and readers over a type-erased core (src/endpoint.cpp holds all Fast DDS code).
+// Typed writers and readers over a type-erased core (src/writer_core.cpp, src/reader_core.cpp hold the
+// Fast DDS code).
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -102,7 +103,7 @@ class Writer {
 
 /// Calls `callback` for every received sample of a catalog topic: on the DDS listener thread, or, for a writer
 /// of the same participant on a volatile topic, in the writer's thread before its write() returns (see
-/// LocalRoute in src/fastdds_runtime.cpp). Callbacks of one reader never run concurrently.
+/// LocalRoute in src/local_route.hpp). Callbacks of one reader never run concurrently.
 template <class T>
 class Reader {
  public:
