@@ -73,7 +73,8 @@ add_test(NAME network_confinement COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/net/networ
 set_tests_properties(network_confinement PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE)
 
 
-# Every topic type across two processes with its QoS (echo_peer is the second process).
+# Every topic type across two processes with its QoS (echo_peer is the second process); a reader whose
+# listener runs one real-time priority below the process, fed by echo_peer.
 add_library(mavstack_test_support support/sample_fill.cpp)
 target_include_directories(mavstack_test_support PUBLIC support)
 target_link_libraries(mavstack_test_support PUBLIC mavstack::idl)

@@ -1,8 +1,6 @@
 // DDS runtime behaviour inside one test process: topic table, composition, latched trajectory for a late
 // joiner, loud QoS mismatch reports. Each test uses its own domain id (tests run in parallel).
 #include <gtest/gtest.h>
-#include <pthread.h>
-#include <sched.h>
 
 #include <algorithm>
 #include <atomic>
@@ -199,39 +197,6 @@ TEST(Composition, TwoComponentsInOneProcessExchangeSamples) {
   EXPECT_EQ(max_seen_participants.load(), 1);
   EXPECT_TRUE(wait_until([&] { return status_components_mask.load() == 3; }, 5.0));
 }
-// The estimator's pose reader moves its own thread one real-time priority down (a pose update then waits
-// for the control chain); a thread at normal scheduling or at priority 1 is left as it is.
-TEST(Scheduling, LowerThreadRealtimePriorityMovesAFifoThreadOneDown) {
-  struct Seen {
-    bool fifo_allowed{false};
-    int first{-1}, priority_after_first{-1}, at_one{-1}, priority_at_one{-1}, normal{-1}, normal_policy{-1};
-  } seen;
-  std::thread([&] {
-    seen.normal = runtime::lower_thread_realtime_priority();
-    sched_param p{};
-    pthread_getschedparam(pthread_self(), &seen.normal_policy, &p);
-    p.sched_priority = 10;
-    if (pthread_setschedparam(pthread_self(), SCHED_FIFO, &p) != 0) return;  // no CAP_SYS_NICE
-    seen.fifo_allowed = true;
-    seen.first = runtime::lower_thread_realtime_priority();
-    int policy = 0;
-    pthread_getschedparam(pthread_self(), &policy, &p);
-    seen.priority_after_first = policy == SCHED_FIFO ? p.sched_priority : -1;
-    p.sched_priority = 1;
-    pthread_setschedparam(pthread_self(), SCHED_FIFO, &p);
-    seen.at_one = runtime::lower_thread_realtime_priority();
-    pthread_getschedparam(pthread_self(), &policy, &p);
-    seen.priority_at_one = policy == SCHED_FIFO ? p.sched_priority : -1;
-  }).join();
-  EXPECT_EQ(seen.normal, 0);
-  EXPECT_EQ(seen.normal_policy, SCHED_OTHER);
-  if (!seen.fifo_allowed) GTEST_SKIP() << "SCHED_FIFO not permitted here";
-  EXPECT_EQ(seen.first, 9);
-  EXPECT_EQ(seen.priority_after_first, 9);
-  EXPECT_EQ(seen.at_one, 0);
-  EXPECT_EQ(seen.priority_at_one, 1);
-}
-
 // Endpoints of one participant (components composed in one process) on a volatile topic: the reader gets
 // each sample once, the writer's own object (not deserialized), called in the writer's thread before
 // write() returns (no DDS copy on top), with the publish time as source timestamp, and in_local_delivery()

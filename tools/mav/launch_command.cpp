@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "mavstack/common/clock.hpp"
+#include "mavstack/common/scheduling.hpp"
 #include "mavstack/config/config_node.hpp"
 #include "mavstack/dds/endpoint.hpp"
 #include "mavstack/msg/status.h"
@@ -49,7 +50,7 @@ pid_t spawn_process(const runtime::DeployedProcess& p, int domain, int observers
   }
   if (p.scheduling.cpus) {
     argv.push_back("--cpus");
-    argv.push_back(runtime::cpu_list(p.spec.cpus));
+    argv.push_back(scheduling::cpu_list(p.spec.cpus));
   }
   for (const auto& c : p.spec.components) {
     for (const auto& o : c.overrides) {  // each process gets the overrides of its own components

@@ -1,6 +1,6 @@
 # hop_latency_bench: a two-process program, not a Google Benchmark (it measures DDS delivery, not a loop).
 add_executable(hop_latency_bench hop_latency_bench.cpp bare_fastdds_hop.cpp)
-target_link_libraries(hop_latency_bench PRIVATE mavstack::runtime mavstack::dds mavstack::idl mavstack::common fastrtps fastcdr)
+target_link_libraries(hop_latency_bench PRIVATE mavstack::dds mavstack::idl mavstack::common fastrtps fastcdr)
 set_target_properties(hop_latency_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 if(MAVSTACK_BUILD_TESTS)

@@ -23,10 +23,10 @@
 
 #include "hop_common.hpp"
 #include "mavstack/common/latency_stats.hpp"
+#include "mavstack/common/scheduling.hpp"
 #include "mavstack/dds/endpoint.hpp"
 #include "mavstack/dds/participant.hpp"
 #include "mavstack/dds/topic_catalog.hpp"
-#include "mavstack/runtime/process.hpp"
 
 namespace mavstack::bench {
 namespace {
@@ -210,7 +210,7 @@ int readers_of(const Options& o, int stage) {
 
 // Pins the calling stage to its CPU of --cpus (none given: any) at --priority.
 void schedule_stage(const Options& o, int stage, const std::string& name) {
-  runtime::apply_scheduling(name, o.cpus.empty() ? std::vector<int>{} : std::vector<int>{o.cpus[stage]}, o.priority);
+  scheduling::apply_scheduling(name, o.cpus.empty() ? std::vector<int>{} : std::vector<int>{o.cpus[stage]}, o.priority);
 }
 
 int relay_main(const Options& o) {
@@ -492,7 +492,7 @@ int chain_main(const Options& o) {
   std::cout << "hop_latency_bench: bare " << (control_shape(o) ? "control-shaped " : "") << "ring of " << o.chain
             << " processes on '" << ring_topic(c, 0) << "'.., "
             << c.rate_hz << " Hz, profile '" << c.qos_profile << "', CPUs "
-            << (o.cpus.empty() ? std::string("any") : runtime::cpu_list(o.cpus)) << ", "
+            << (o.cpus.empty() ? std::string("any") : scheduling::cpu_list(o.cpus)) << ", "
             << (o.priority > 0 ? "SCHED_FIFO " + std::to_string(o.priority) : std::string("normal scheduling")) << ", "
             << o.count << " samples after " << o.warmup << " warm-up, domain " << c.domain_id << "\n\n";
   std::vector<std::string> base_args = {"--role", "relay", "--chain", std::to_string(o.chain), "--priority",
@@ -501,7 +501,7 @@ int chain_main(const Options& o) {
                                         "--qos-file", qos_file, "--shape", o.shape};
   if (!o.cpus.empty()) {
     base_args.push_back("--cpus");
-    base_args.push_back(runtime::cpu_list(o.cpus));
+    base_args.push_back(scheduling::cpu_list(o.cpus));
   }
   // Children first: forked before this process changes its own scheduling, each sets its own.
   std::vector<pid_t> pids;

@@ -7,9 +7,21 @@
 #include <stdexcept>
 
 #include "dds_clock.hpp"
+#include "mavstack/common/scheduling.hpp"
 #include "qos_report.hpp"
 
 namespace mavstack::dds::detail {
+namespace {
+// Once per thread: a listener thread that several such readers share is moved down by the first of them
+// only. Never in a writer's thread (local delivery), which keeps its own priority.
+void lower_listener_thread_once() {
+  static thread_local bool lowered = false;
+  if (lowered || in_local_delivery()) return;
+  lowered = true;
+  scheduling::lower_thread_realtime_priority();
+}
+}  // namespace
+
 void ReaderCore::Impl::accept(const void* sample, const SampleInfo& sample_info) {
   ++state.samples;
   state.deadline.note_sample();
@@ -29,6 +41,7 @@ void ReaderCore::Impl::on_data_available(fdds::DataReader* r) {
       std::lock_guard<std::mutex> l(latency_mutex);
       latency.add(stamps.reception_timestamp_ns - stamps.source_timestamp_ns);
     }
+    if (listener_below_process_priority) lower_listener_thread_once();
     accept(buffer, stamps);
   }
 }
@@ -54,6 +67,7 @@ ReaderCore::ReaderCore(Participant& participant, std::string_view topic_key, con
   r.info = &checked_topic(topic_key, type);
   r.dds_name = r.info->dds_name + options.topic_suffix;
   r.profile = options.qos_profile.empty() ? r.info->qos_profile : options.qos_profile;
+  r.listener_below_process_priority = options.listener_below_process_priority;
   r.callback = std::move(callback);
   r.type_support = fdds::TypeSupport(type.create_type_support());
   r.buffer = r.type_support->createData();

@@ -28,6 +28,7 @@ struct ReaderCore::Impl : public fdds::DataReaderListener {
   std::shared_ptr<LocalSink> sink{std::make_shared<LocalSink>()};  // its mutex guards buffer and callback
   std::shared_ptr<LocalRoute> route;                                 // null: DDS only
   frtps::rtps::GuidPrefix_t own_prefix;                              // this participant's
+  bool listener_below_process_priority{false};                       // EndpointOptions
   MatchState state;
   mutable std::mutex latency_mutex;      // a leaf lock: taken under sink->mutex or the participant's
   LatencyHistogram latency{5'000'000};  // DDS deliveries only (reception_latency.cpp)

@@ -12,7 +12,6 @@
 #include "mavstack/common/log.hpp"
 #include "mavstack/estimation/ekf.hpp"
 #include "mavstack/msg/status.h"
-#include "mavstack/runtime/process.hpp"
 
 namespace mavstack::estimation {
 EstimationNodeConfig load_estimation_node_config(const config::ConfigNode& node) {
@@ -39,21 +38,12 @@ class EstimationNode : public runtime::Component {
           }
           log::warn(name_, "reset on request " + std::to_string(r.request_id()) + ": re-initializing from the next poses");
         }),
-        pose_reader_(ctx.participant, "pose",
-                     [this, ordered = config.ordered_inputs](const msg::PoseMeasurement& p, const dds::SampleInfo&) {
-          // Unordered (data sharing), this reader has a DDS thread of its own: one real-time priority below
-          // the process's, a pose update waits until the chain sharing its CPU has answered the IMU sample.
-          // Ordered, it shares the imu reader's thread; composed, it runs in the plant's: both keep theirs.
-          static thread_local bool scheduled = false;
-          if (!ordered && !scheduled && !dds::in_local_delivery()) {
-            scheduled = true;
-            runtime::lower_thread_realtime_priority();
-          }
+        pose_reader_(ctx.participant, "pose", [this](const msg::PoseMeasurement& p, const dds::SampleInfo&) {
           std::lock_guard<std::mutex> lock(mutex_);
           if (held_poses_.size() == kMaxHeldPoses) held_poses_.erase(held_poses_.begin());
           held_poses_.push_back(to_core(p));
           fuse_held_poses();
-        }, inputs(config)),
+        }, pose_input(config)),
         imu_reader_(ctx.participant, "imu", [this](const msg::ImuSample& imu, const dds::SampleInfo&) {
           const ImuInput input = to_core(imu);
           bool repeat = false;
@@ -115,6 +105,14 @@ class EstimationNode : public runtime::Component {
   static dds::EndpointOptions inputs(const EstimationNodeConfig& config) {
     dds::EndpointOptions o;
     o.in_write_order = config.ordered_inputs;
+    return o;
+  }
+  // Unordered (data sharing), the pose reader has a DDS thread of its own: one real-time priority below the
+  // process's, a pose update waits until the chain sharing its CPU has answered the IMU sample. Ordered, it
+  // shares the imu reader's thread; composed, it runs in the plant's: both keep theirs.
+  static dds::EndpointOptions pose_input(const EstimationNodeConfig& config) {
+    dds::EndpointOptions o = inputs(config);
+    o.listener_below_process_priority = !config.ordered_inputs;
     return o;
   }
   static constexpr std::size_t kMaxHeldPoses = 64;  // a few seconds of 20 Hz poses without IMU

@@ -20,6 +20,11 @@ struct EndpointOptions {
   // so get the samples of one writing participant in the order it wrote them, across topics (one port,
   // one receive thread). Same-process delivery (LocalRoute) is unaffected.
   bool in_write_order{false};
+  // Reader: the first callback that runs in a DDS listener thread moves that thread one SCHED_FIFO priority
+  // below its own (the process's, which it inherited), so that this reader's work waits for a control
+  // chain that shares its CPU; once per thread, and only a thread at SCHED_FIFO above 1. Callbacks in a
+  // writer's thread (same-process delivery, in_local_delivery()) leave that thread as it is.
+  bool listener_below_process_priority{false};
 };
 
 struct SampleInfo {

@@ -77,17 +77,6 @@ struct SchedulingKeys {
 /// Reads the optional `realtime_priority` and `cpus` keys of `node` (a process file's `process:` or a
 /// deployment entry) into `spec`. @throws config::ConfigError.
 SchedulingKeys read_scheduling(const config::ConfigNode& node, ProcessSpec* spec);
-/// "0,1": as `mav run --cpus` takes them.
-std::string cpu_list(const std::vector<int>& cpus);
-/// Pins the calling process to `cpus` (empty: any) and runs it at SCHED_FIFO `realtime_priority` (0: normal).
-/// Call before creating the participant: threads inherit both. Warns under `name` and goes on without
-/// what it may not set (no CAP_SYS_NICE, a CPU that does not exist).
-void apply_scheduling(const std::string& name, const std::vector<int>& cpus, int realtime_priority);
-/// Moves the calling thread one SCHED_FIFO priority below its own, if it runs at SCHED_FIFO above 1, so
-/// that its work waits for a control chain that shares its CPU. Returns the new priority; 0 if unchanged
-/// (normal scheduling, priority 1, or not permitted).
-int lower_thread_realtime_priority();
-
 /// Runs the process until `stop` becomes true, the duration passes, or all components finished.
 /// Creates exactly one participant. @throws std::runtime_error if DDS entities cannot be created.
 ProcessResult run_process(const ProcessSpec& spec, const std::atomic<bool>& stop);
