@@ -1,5 +1,7 @@
 // Every component type built into mavstack, registered explicitly: greppable, and nothing can be
 // dropped by the linker as self-registering static objects can be.
+#include "mavstack/builtin/builtin.hpp"
+
 #include "allocation_node.hpp"
 #include "demo_nodes.hpp"
 #include "estimation_node.hpp"
@@ -14,7 +16,6 @@
 #include "truth_state_node.hpp"
 #include "mavstack/trajectory/trajectory_request_config.hpp"
 #include "trajectory_service_node.hpp"
-#include "mavstack/runtime/component.hpp"
 
 namespace mavstack::runtime {
 void register_builtin_components(ComponentRegistry& registry) {

@@ -12,6 +12,7 @@
 #include <set>
 #include <thread>
 
+#include "mavstack/builtin/builtin.hpp"
 #include "mavstack/common/log.hpp"
 #include "mavstack/config/config_node.hpp"
 #include "mavstack/dds/endpoint.hpp"

@@ -12,6 +12,7 @@
 #include <thread>
 #include <vector>
 
+#include "mavstack/builtin/builtin.hpp"
 #include "mavstack/config/config_node.hpp"
 #include "mavstack/dds/endpoint.hpp"
 #include "mavstack/dds/participant.hpp"

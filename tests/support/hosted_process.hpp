@@ -5,6 +5,7 @@
 #include <string>
 #include <thread>
 
+#include "mavstack/builtin/builtin.hpp"
 #include "mavstack/config/config_node.hpp"
 #include "mavstack/runtime/process.hpp"
 

@@ -18,6 +18,7 @@
 #include <optional>
 #include <thread>
 
+#include "mavstack/builtin/builtin.hpp"
 #include "mavstack/common/clock.hpp"
 #include "mavstack/common/eigen_arrays.hpp"
 #include "mavstack/config/config_node.hpp"

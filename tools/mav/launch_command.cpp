@@ -14,6 +14,7 @@
 #include <set>
 #include <thread>
 
+#include "mavstack/builtin/builtin.hpp"
 #include "mavstack/common/clock.hpp"
 #include "mavstack/common/scheduling.hpp"
 #include "mavstack/config/config_node.hpp"

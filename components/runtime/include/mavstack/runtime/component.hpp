@@ -74,9 +74,4 @@ class ComponentRegistry {
   void add_entry(Entry entry);
   std::vector<Entry> entries_;
 };
-
-/// Every component type built into mavstack, in one greppable list (components/runtime/src/builtin.cpp).
-void register_builtin_components(ComponentRegistry& registry);
-/// The registry with the built-ins.
-const ComponentRegistry& builtin_registry();
 }  // namespace mavstack::runtime
