@@ -3,7 +3,7 @@
 
 bare_ring_placements.py [--bin DIR] [--repeat N] [--priority P]
 
-Issue 7 item 9 asks for the stack's loop within 1.2x "the bare hops". This measures, on this machine, the
+The stack's loop must stay within 1.2x "the bare hops". This measures, on this machine, the
 floor any five-process Fast DDS loop has: hop_latency_bench --chain 5 (no component work, nothing else
 running) with stage 0 on CPU 0 and stages 1-4 on every combination of CPUs 0 and 1 (16 placements, all at
 SCHED_FIFO P), plus one unpinned run at normal scheduling; each as the plain ring and as the control-shaped

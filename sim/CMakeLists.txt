@@ -1,4 +1,4 @@
-# Plant simulator (issue 4): pure core, DDS node (lockstep / real time), tests, benchmarks.
+# Plant simulator (integrated at 1 kHz or faster): pure core, DDS node (lockstep / real time), tests, benchmarks.
 add_library(mavstack_sim
   src/plant.cpp src/plant_model.cpp src/sim_config.cpp src/dryden_gusts.cpp src/sensor_models.cpp)
 add_library(mavstack::sim ALIAS mavstack_sim)

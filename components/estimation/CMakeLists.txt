@@ -1,4 +1,4 @@
-# State estimation (issue 5): error-state EKF core (pose + IMU, delayed poses), DDS node, tests, benchmark.
+# State estimation (Sec. II-A): error-state EKF core (pose + IMU, delayed poses), DDS node, tests, benchmark.
 
 add_library(mavstack_estimation src/ekf.cpp src/ekf_config.cpp)
 add_library(mavstack::estimation ALIAS mavstack_estimation)

@@ -1,4 +1,5 @@
-# Vehicle parameter estimation (issue 8, Sec. III-D): k = [k_wx k_wy k_wz k_T] of Eq. 18.
+# Vehicle parameter estimation (Sec. III-D): k = [k_wx k_wy k_wz k_T] of Eq. 18, each within 3 % after at
+# most 30 s of excitation flight.
 add_library(mavstack_sysid src/thrust_estimator.cpp src/rate_axis_ekf.cpp src/sysid_estimator.cpp
                            src/sysid_config.cpp)
 add_library(mavstack::sysid ALIAS mavstack_sysid)

@@ -7,7 +7,7 @@
 excitation:
   vehicle: ../vehicles/firefly.yaml   # physical-form vehicle: the plant, the truth, A (Eq. 15)
   sim: ../sim/default.yaml            # plant sensors and noise (optional; default: SimConfig defaults)
-  duration: 28.0                      # flight length (s), at most 30 s by issue 8
+  duration: 28.0                      # flight length (s); identification must converge within 30 s
   hover_position: [0.0, 0.0, 2.0]     # start and hold point in W (m), z > 0
   # Per axis a rate chirp: attitude offset env(t) A / w(t) sin(phi(t)), rate ~ A cos(phi(t)),
   # frequency linear from frequency_start to frequency_end (Hz) over duration (s), amplitude A

@@ -1,4 +1,4 @@
-# Config of component "sysid" (components/sysid, issue 8): identifies k = [k_wx k_wy k_wz k_T] of
+# Config of component "sysid" (components/sysid): identifies k = [k_wx k_wy k_wz k_T] of
 # Eq. 18 from imu and rotor_speeds, logs the estimates with std and convergence time, and writes the
 # lumped vehicle file on stop. Read by load_sysid_node_config; paths relative to this file.
 vehicle: ../vehicles/firefly.yaml   # geometry -> A (Eq. 15), c_rpm -> sigma_m (Eq. 19); required

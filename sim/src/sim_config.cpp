@@ -15,7 +15,7 @@ namespace {
 using config::ConfigNode;
 
 constexpr double kNsPerS = 1e9;
-constexpr double kMaxSubstepS = 1e-3;  // the issue asks for >= 1 kHz integration
+constexpr double kMaxSubstepS = 1e-3;  // the plant is integrated at 1 kHz or faster
 constexpr int kMaxSubsteps = 1000;
 
 bool all_nonnegative(const Eigen::Vector3d& v) { return v.allFinite() && (v.array() >= 0.0).all(); }

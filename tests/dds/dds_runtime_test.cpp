@@ -44,7 +44,7 @@ TEST(TopicCatalog, EveryTopicHasKnownTypeAndProfile) {
 }
 
 // The 1 kHz control topics are best effort keep-last 1 volatile with a deadline of a few periods;
-// the trajectory is reliable, transient local, keep-last 1 (the QoS contract).
+// the trajectory is reliable, transient local, keep-last 1: a controller that joins late gets the newest.
 TEST(TopicCatalog, QosContractOfControlAndTrajectoryTopics) {
   for (const char* key : {"imu", "vehicle_state", "rate_thrust_command", "angular_accel_thrust", "rotor_command"}) {
     const dds::TopicInfo& t = dds::TopicCatalog::builtin().get(key);

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Parameter identification from an excitation flown through the DDS stack (issue 8 with recordings):
+# Parameter identification from an excitation flown through the DDS stack and recorded:
 # `mav fly deploy/scenarios/excitation_flight.yaml --record` (the `excitation` component adds the rate
 # chirps and thrust sine to the outer loop's commands), then `mav report --vehicle` identifies k on the
 # recorded excitation phase and plots the convergence. Checks: every k within 3 % of the value implied by

@@ -24,8 +24,8 @@ namespace mavstack::sysid {
 namespace {
 
 constexpr double kSigmaPerUnit = 0.28867513459481287;  // 1 / sqrt(12), Eq. 19
-constexpr double kMaxFlight_s = 30.0;                   // issue 8: at most 30 s of flight
-constexpr double kTolerance = 0.03;                     // issue 8: every k within 3 %
+constexpr double kMaxFlight_s = 30.0;                   // identification needs at most 30 s of flight
+constexpr double kTolerance = 0.03;                     // and gets every k within 3 %
 const char* const kNames[4] = {"k_wx", "k_wy", "k_wz", "k_T"};
 // Uncalibrated IMU: the rest period must find the gyro bias, the k_T fit the z accelerometer bias.
 const Eigen::Vector3d kGyroBias(0.01, -0.02, 0.015);  // rad/s
@@ -91,7 +91,7 @@ TEST(SysidFlight, ExcitationIsBoundedAndReachesTheRates) {
   EXPECT_LT(run.stats.max_rotor_speed_rad_s, run.setup.vehicle.rotor_speed_max_rad_s);
 }
 
-// Issue 8: every k within 3 % of the value the physical parameters imply, after at most 30 s.
+// Every k within 3 % of the value the physical parameters imply, after at most 30 s of flight.
 TEST(SysidFlight, EveryKWithinThreePercentOfThePhysicalValue) {
   const Identified& run = identified();
   EXPECT_LE(run.result.estimation_duration_s, kMaxFlight_s);
@@ -106,7 +106,7 @@ TEST(SysidFlight, EveryKWithinThreePercentOfThePhysicalValue) {
   EXPECT_NEAR(run.result.accel_bias_z, kAccelBias.z(), 0.03);
 }
 
-// Issue 8: after convergence the 3-sigma band contains the truth, at every later trace point.
+// After convergence the 3-sigma band contains the truth, at every later trace point.
 TEST(SysidFlight, ThreeSigmaBandContainsTruthAfterConvergence) {
   const Identified& run = identified();
   for (int i = 0; i < 4; ++i) {
@@ -209,7 +209,7 @@ double fast_trajectory_rms(const vehicle::VehicleDescription& vehicle, const all
   return std::sqrt(sum_squared / static_cast<double>(count));
 }
 
-// Issue 8: with the identified k instead of the true parameters the stack tracks the fast
+// With the identified k instead of the true parameters the stack tracks the fast
 // trajectory (deploy/trajectories/fast_3d.yaml, up to 3.5 m/s) within 10 % of the true-k RMS.
 TEST(SysidFlight, IdentifiedKTracksFastTrajectoryLikeTheTrueParameters) {
   const Identified& run = identified();

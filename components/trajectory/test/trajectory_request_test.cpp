@@ -46,7 +46,7 @@ TEST(PlanTrajectory, AcceptsTheSquare) {
   EXPECT_NEAR((out.plan->trajectory.sample(out.plan->trajectory.duration()).p_W - Eigen::Vector3d(0, 0, 1)).norm(), 0.0, 1e-9);
 }
 
-// Every rejection of the service (#6 item 5) names the field and the reason.
+// Every rejection of the service names the field and the reason: a bad request is answered with why.
 TEST(PlanTrajectory, RejectsEveryBadRequestKindWithItsReason) {
   TrajectoryRequest r = square_request();
   r.waypoints.resize(1);

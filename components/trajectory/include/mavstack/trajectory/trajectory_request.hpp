@@ -1,6 +1,6 @@
 #pragma once
-// A trajectory request as the service and `mav traj` receive it: validation (every rejection of the
-// service, #6 item 5) and the planner facade. Pure C++/Eigen: no DDS, no YAML.
+// A trajectory request as the service and `mav traj` receive it: validation (every reason the service
+// rejects a request for, each naming the field) and the planner facade. Pure C++/Eigen: no DDS, no YAML.
 #include <Eigen/Core>
 #include <array>
 #include <cstddef>
