@@ -4,15 +4,6 @@ add_executable(dds_runtime_test dds/dds_runtime_test.cpp)
 target_link_libraries(dds_runtime_test PRIVATE mavstack::builtin mavstack::runtime mavstack::dds mavstack::config
                                                mavstack::common mavstack_test_support GTest::gtest_main)
 gtest_discover_tests(dds_runtime_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
-add_executable(deadline_monitor_test dds/deadline_monitor_test.cpp)
-target_link_libraries(deadline_monitor_test PRIVATE mavstack::dds GTest::gtest_main)
-gtest_discover_tests(deadline_monitor_test PROPERTIES TIMEOUT 60)
-add_executable(stamp_decimator_test dds/stamp_decimator_test.cpp)
-target_link_libraries(stamp_decimator_test PRIVATE mavstack::dds GTest::gtest_main)
-gtest_discover_tests(stamp_decimator_test PROPERTIES TIMEOUT 60)
-add_executable(latency_histogram_test dds/latency_histogram_test.cpp)
-target_link_libraries(latency_histogram_test PRIVATE mavstack::common GTest::gtest_main)
-gtest_discover_tests(latency_histogram_test)
 
 # Config errors: `mav` names file, line, column, key path and reason, exits 2, starts nothing.
 set(bad ${CMAKE_CURRENT_SOURCE_DIR}/config/bad)

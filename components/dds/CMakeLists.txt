@@ -13,6 +13,13 @@ target_compile_definitions(mavstack_dds PRIVATE
   MAVSTACK_SOURCE_QOS_FILE="${MAVSTACK_SOURCE_DIR}/deploy/qos/mavstack_profiles.xml"
   MAVSTACK_INSTALLED_QOS_FILE="${CMAKE_INSTALL_FULL_DATADIR}/mavstack/qos/mavstack_profiles.xml")
 
+# DDS-free tests: the topic table and its QoS, deadline monitoring, decimation (no participant, no domain).
+if(MAVSTACK_BUILD_TESTS)
+  add_executable(dds_test test/topic_catalog_test.cpp test/deadline_monitor_test.cpp test/stamp_decimator_test.cpp)
+  target_link_libraries(dds_test PRIVATE mavstack::dds GTest::gtest_main)
+  gtest_discover_tests(dds_test PROPERTIES TIMEOUT 60)
+endif()
+
 if(MAVSTACK_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

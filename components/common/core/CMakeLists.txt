@@ -4,7 +4,7 @@ target_include_directories(mavstack_common PUBLIC include)
 target_link_libraries(mavstack_common PUBLIC Threads::Threads Eigen3::Eigen)
 
 if(MAVSTACK_BUILD_TESTS)
-  add_executable(common_test test/common_test.cpp test/scheduling_test.cpp)
+  add_executable(common_test test/common_test.cpp test/latency_histogram_test.cpp test/scheduling_test.cpp)
   target_link_libraries(common_test PRIVATE mavstack::common GTest::gtest_main)
   gtest_discover_tests(common_test)
 endif()
