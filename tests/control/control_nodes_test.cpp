@@ -21,6 +21,7 @@
 #include "mavstack/position_control/inversion_controller_config.hpp"
 #include "mavstack/rate_control/rate_controller_config.hpp"
 #include "mavstack/runtime/process.hpp"
+#include "dds_test_util.hpp"
 #include "hosted_process.hpp"
 #include "trajectory_conversions.hpp"
 
@@ -114,10 +115,7 @@ TEST(ControlNodes, PositionControllerOutputEqualsCoreOnSameInput) {
   const trajectory::StampedTrajectory traj = straight_line(t0);
   msg::Trajectory tm = trajectory::to_msg(traj, t0);
   traj_writer.publish(tm);
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(kTimeoutS);
-  while (trajectories_seen.load() < 1 && std::chrono::steady_clock::now() < deadline) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
+  test::wait_until([&] { return trajectories_seen.load() >= 1; }, kTimeoutS);
   ASSERT_EQ(trajectories_seen.load(), 1u) << "trajectory not taken by the node";
 
   position_control::InversionControllerConfig config;

@@ -19,6 +19,7 @@
 #include "mavstack/msg/sensors.h"
 #include "mavstack/runtime/process.hpp"
 #include "mavstack/sim/plant.hpp"
+#include "dds_test_util.hpp"
 #include "hosted_process.hpp"
 #include "plant_conversions.hpp"
 
@@ -26,6 +27,8 @@ namespace mavstack {
 namespace {
 const std::string kVehicle = std::string(MAVSTACK_SOURCE_DIR) + "/deploy/vehicles/firefly.yaml";
 const std::string kSim = std::string(MAVSTACK_SOURCE_DIR) + "/deploy/sim/default.yaml";
+constexpr double kTimeoutS = 15.0;        // discovery, and a sample on its way, take far less
+constexpr double kNoStartWindowS = 1.0;   // time given to a plant that wrongly starts
 
 std::uint64_t counter(const runtime::ProcessResult& r, const std::string& name) {
   for (const auto& [k, v] : r.components.at(0).health.counters) {
@@ -114,7 +117,11 @@ TEST(PlantNode, LockstepMatchesTheCoreBitForBit) {
   hover.armed = true;
   hover.speed_rad_s = sim::RotorVector::Constant(6, n_hover);
   for (int k = 0; k < kSteps; ++k) plant.step(1'000'000, hover, &out);
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the last ground truth sample in flight
+  // The last ground truth sample may still be on its way.
+  EXPECT_TRUE(test::wait_until([&] {
+    std::lock_guard<std::mutex> lock(m);
+    return last_truth.header().stamp_ns() == plant.time_ns();
+  }, kTimeoutS)) << "the last step's ground truth never arrived";
   std::lock_guard<std::mutex> lock(m);
   ASSERT_GE(imu_stamps.size(), static_cast<std::size_t>(kSteps));
   // A step whose answer was lost (e.g. before discovery completed both ways) is re-requested: its IMU
@@ -180,11 +187,12 @@ TEST(PlantNode, ExtraReadersDoNotStandInForTheStacksReaders) {
   dds::Participant estimator = participant("estimator");
   dds::Reader<msg::ImuSample> estimator_imu(estimator, "imu", count);
   ASSERT_TRUE(estimator_imu.wait_for_matched(1, 15.0));
-  std::this_thread::sleep_for(std::chrono::seconds(1));
-  EXPECT_EQ(imu_count.load(), 0) << "started without the stack's pose reader";
+  // Nothing to wait for while it rightly waits: a window in which a plant that does not wait would start.
+  EXPECT_FALSE(test::wait_until([&] { return imu_count.load() > 0; }, kNoStartWindowS))
+      << "started without the stack's pose reader";
   dds::Reader<msg::PoseMeasurement> estimator_pose(estimator, "pose", ignore);
-  for (int i = 0; i < 150 && imu_count.load() == 0; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  EXPECT_GT(imu_count.load(), 0) << "did not start once every reader matched";
+  EXPECT_TRUE(test::wait_until([&] { return imu_count.load() > 0; }, kTimeoutS))
+      << "did not start once every reader matched";
 }
 
 // Real time: the plant steps on the wall clock with whatever command it has (none here: disarmed, it

@@ -20,18 +20,21 @@
 #include "mavstack/sim/sim_config.hpp"
 #include "mavstack/sysid/excitation.hpp"
 #include "mavstack/vehicle/vehicle_description.hpp"
+#include "dds_test_util.hpp"
 #include "hosted_process.hpp"
 #include "plant_conversions.hpp"
 
 namespace mavstack {
 namespace {
 const std::string kVehicle = std::string(MAVSTACK_SOURCE_DIR) + "/deploy/vehicles/firefly.yaml";
+constexpr double kMatchTimeoutS = 15.0;
+constexpr double kStreamTimeoutS = 5.0;  // a sample sent reaches the reader well within this
 
 TEST(SysidNode, IdentifiesKFromStreamedExcitation) {
   const std::string out = (std::filesystem::temp_directory_path() / "mavstack_sysid_node_test.yaml").string();
   std::filesystem::remove(out);
-  const std::string yaml = "process: {name: sysid, domain_id: 78}\ncomponents:\n  - {name: sysid, type: sysid, config: {vehicle: " +
-                           kVehicle + ", output: " + out + "}}\n";
+  const std::string yaml = "process: {name: sysid, domain_id: 78, status_period_s: 0.05}\ncomponents:\n"
+                           "  - {name: sysid, type: sysid, config: {vehicle: " + kVehicle + ", output: " + out + "}}\n";
   test::HostedProcess host(yaml);
 
   dds::ParticipantOptions o;
@@ -40,6 +43,13 @@ TEST(SysidNode, IdentifiesKFromStreamedExcitation) {
   dds::Participant p(o);
   dds::Writer<msg::ImuSample> imu(p, "imu");
   dds::Writer<msg::RotorSpeeds> speeds(p, "rotor_speeds");
+  std::atomic<std::uint64_t> taken_in{0};  // the component's count of IMU samples, from its status
+  dds::Reader<msg::ComponentStatus> status(p, "status", [&](const msg::ComponentStatus& s, const dds::SampleInfo&) {
+    if (s.component_name() != "sysid") return;
+    for (const auto& c : s.counters()) {
+      if (c.name() == "imu") taken_in = c.value();
+    }
+  });
   ASSERT_TRUE(imu.wait_for_matched(1, 15.0));
   ASSERT_TRUE(speeds.wait_for_matched(1, 15.0));
 
@@ -51,6 +61,7 @@ TEST(SysidNode, IdentifiesKFromStreamedExcitation) {
   scenario.vehicle_file = kVehicle;
   const sim::SimConfig sim_config = scenario.sim_file.empty() ? sim::SimConfig{} : sim::load_sim_file(scenario.sim_file);
   int step = 0;
+  std::uint64_t imu_sent = 0;
   sysid::fly_excitation(sysid::plant_model(setup.vehicle, *setup.geometry), sim_config, scenario,
                         [&](const sim::StepOutputs& outputs) {
                           for (const auto& m : outputs.rotor_speeds) {
@@ -60,11 +71,14 @@ TEST(SysidNode, IdentifiesKFromStreamedExcitation) {
                           for (const auto& s : outputs.imu) {
                             msg::ImuSample is = sim::to_msg(s);
                             imu.publish(is);
+                            ++imu_sent;
                           }
                           // Paced: a best-effort reader that falls behind loses samples (it would pair fewer).
                           if (++step % 8 == 0) std::this_thread::sleep_for(std::chrono::microseconds(400));
                         });
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  // Stopped once it has taken in every sample sent. One lost on the way (best effort) only makes this wait
+  // run to its bound: the identification below is the check.
+  test::wait_until([&] { return taken_in.load() >= imu_sent; }, kStreamTimeoutS);
   host.stop();
 
   ASSERT_TRUE(std::filesystem::exists(out)) << "no identified vehicle file written on stop";
@@ -89,9 +103,24 @@ TEST(ExcitationNode, AddsTheExcitationInsideThePhaseOnly) {
   o.domain_id = kDomain;
   o.name = "outer_loop_stand_in";
   dds::Participant p(o);
+  constexpr std::uint64_t kStart = 10'000'000'000ull, kEnd = 40'000'000'000ull;
+  constexpr std::uint64_t kProbeStamp = kStart + 3'200'000'001ull;  // inside the phase (excited), none of `in`
+  const auto command_at = [](std::uint64_t stamp, std::uint32_t flags) {
+    msg::RateThrustCommand c;
+    c.header().stamp_ns(stamp);
+    c.w_cmd_B({0.1, -0.2, 0.05});
+    c.thrust_m_s2(9.81);
+    c.status_flags(flags);
+    return c;
+  };
   std::mutex m;
   std::vector<msg::RateThrustCommand> got;
+  std::atomic<bool> probe_excited{false};
   dds::Reader<msg::RateThrustCommand> excited(p, "rate_thrust_command", [&](const msg::RateThrustCommand& c, const dds::SampleInfo&) {
+    if (c.header().stamp_ns() == kProbeStamp) {
+      if (c.thrust_m_s2() != 9.81 || c.w_cmd_B()[0] != 0.1) probe_excited = true;
+      return;
+    }
     std::lock_guard<std::mutex> lock(m);
     got.push_back(c);
   }, dds::EndpointOptions{"/excited", ""});
@@ -101,7 +130,6 @@ TEST(ExcitationNode, AddsTheExcitationInsideThePhaseOnly) {
   ASSERT_TRUE(phases.wait_for_matched(1, 15.0));
   ASSERT_TRUE(excited.wait_for_matched(1, 15.0));
 
-  constexpr std::uint64_t kStart = 10'000'000'000ull, kEnd = 40'000'000'000ull;
   msg::FlightPhase other, phase;
   other.name("hover");
   other.start_ns(0);
@@ -111,27 +139,21 @@ TEST(ExcitationNode, AddsTheExcitationInsideThePhaseOnly) {
   phase.end_ns(kEnd);
   phases.publish(other);
   phases.publish(phase);
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // reliable: delivered in order, before the commands
+  // flight_phase and the commands are different topics, ordered by nothing: the node has the phase once a
+  // command inside it comes back excited. Probes carry a stamp of their own and are not in `got`.
+  msg::RateThrustCommand probe = command_at(kProbeStamp, 0);
+  ASSERT_TRUE(test::wait_until([&] { commands.publish(probe); return probe_excited.load(); }, kMatchTimeoutS))
+      << "the excitation phase never reached the node";
 
   // Before the phase, at 3.2 s (roll chirp) and 12.5 s (pitch) into it, a fallback, and after it.
   const std::vector<std::pair<std::uint64_t, std::uint32_t>> in{
       {kStart - 1'000'000'000ull, 0}, {kStart + 3'200'000'000ull, 0}, {kStart + 12'500'000'000ull, 0},
       {kStart + 13'000'000'000ull, msg::CONTROL_FALLBACK}, {kEnd + 1'000'000ull, 0}};
-  for (const auto& [stamp, flags] : in) {
-    msg::RateThrustCommand c;
-    c.header().stamp_ns(stamp);
-    c.w_cmd_B({0.1, -0.2, 0.05});
-    c.thrust_m_s2(9.81);
-    c.status_flags(flags);
+  for (std::size_t i = 0; i < in.size(); ++i) {  // one at a time: the answers come back in order
+    msg::RateThrustCommand c = command_at(in[i].first, in[i].second);
     commands.publish(c);
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  for (int i = 0; i < 200; ++i) {
-    {
-      std::lock_guard<std::mutex> lock(m);
-      if (got.size() >= in.size()) break;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    ASSERT_TRUE(test::wait_until([&] { std::lock_guard<std::mutex> lock(m); return got.size() > i; }, kStreamTimeoutS))
+        << "no answer to command " << i;
   }
   std::lock_guard<std::mutex> lock(m);
   ASSERT_EQ(got.size(), in.size());

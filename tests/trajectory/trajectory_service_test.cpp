@@ -13,6 +13,7 @@
 #include "mavstack/config/config_node.hpp"
 #include "mavstack/dds/endpoint.hpp"
 #include "mavstack/msg/trajectory.h"
+#include "dds_test_util.hpp"
 #include "hosted_process.hpp"
 #include "mavstack/runtime/process.hpp"
 #include "mavstack/trajectory/trajectory_request.hpp"
@@ -105,11 +106,7 @@ TEST(TrajectoryService, AcceptsPlansAndRejectsBadRequestsKeepingTheActiveTraject
         trajectory::plan_trajectory(std::get<trajectory::TrajectoryRequest>(local_request), config);
     ASSERT_TRUE(local.plan.has_value());
     EXPECT_DOUBLE_EQ(reply->total_duration_s(), local.plan->trajectory.duration());
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(kTimeoutS);
-    while (std::chrono::steady_clock::now() < deadline) {
-      std::lock_guard<std::mutex> lock(tm);
-      if (!trajectories.empty()) break;
-    }
+    test::wait_until([&] { std::lock_guard<std::mutex> lock(tm); return !trajectories.empty(); }, kTimeoutS);
     {
       std::lock_guard<std::mutex> lock(tm);
       ASSERT_EQ(trajectories.size(), 1u);
@@ -188,10 +185,7 @@ TEST(TrajectoryService, AcceptsPlansAndRejectsBadRequestsKeepingTheActiveTraject
     std::atomic<std::uint64_t> id{0};
     dds::Reader<msg::Trajectory> reader(late, "trajectory",
                                         [&](const msg::Trajectory& t, const dds::SampleInfo&) { id = t.trajectory_id(); });
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(kTimeoutS);
-    while (id.load() == 0 && std::chrono::steady_clock::now() < deadline) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
+    test::wait_until([&] { return id.load() != 0; }, kTimeoutS);
     EXPECT_EQ(id.load(), 1u);
   }
 }
