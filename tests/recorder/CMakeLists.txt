@@ -10,7 +10,12 @@ add_test(NAME recorder_end_to_end
 set_tests_properties(recorder_end_to_end PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
 
 # Fast DDS writers and a Cyclone DDS observer: counted by vendor, and the process gate of `mav fly --record`.
+# observer_peer is a second observer, in a process of its own.
+add_executable(observer_peer observer_peer.cpp)
+target_link_libraries(observer_peer PRIVATE mavstack::recorder)
 add_executable(observer_match_test observer_match_test.cpp)
 target_link_libraries(observer_match_test PRIVATE mavstack::recorder mavstack::builtin mavstack::runtime mavstack::dds
                                                   mavstack::config mavstack_test_support GTest::gtest_main)
+target_compile_definitions(observer_match_test PRIVATE MAVSTACK_OBSERVER_PEER="$<TARGET_FILE:observer_peer>")
+add_dependencies(observer_match_test observer_peer)
 gtest_discover_tests(observer_match_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)

@@ -45,7 +45,9 @@ struct ProcessSpec {
   std::vector<int> cpus;       // CPUs every thread may run on; empty: any
   // Readers of another DDS implementation (the Cyclone DDS recorder of `mav fly --record`) that every
   // writer on a catalog topic must have matched before the components start (up to 10 s, then a warning):
-  // an observer that has matched a writer still misses its samples until the writer has matched it.
+  // an observer that has matched a writer still misses its samples until the writer has matched it. The
+  // converse is not waited for (a writer cannot see it): an observer that has not matched the writer yet
+  // drops its samples too.
   int observers{0};
   std::vector<ComponentSpec> components;
 };
