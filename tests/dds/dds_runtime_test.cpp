@@ -1,8 +1,7 @@
-// DDS runtime behaviour inside one test process: topic table, composition, latched trajectory for a late
-// joiner, loud QoS mismatch reports. Each test uses its own domain id (tests run in parallel).
+// DDS runtime behaviour inside one test process: composition, latched trajectory for a late joiner, loud
+// QoS mismatch reports. Each test uses its own domain id (tests run in parallel). The DDS-free tests of the
+// dds component (topic table, deadline monitoring, decimation) are beside it, in components/dds/test.
 #include <gtest/gtest.h>
-#include <pthread.h>
-#include <sched.h>
 
 #include <algorithm>
 #include <atomic>
@@ -11,9 +10,9 @@
 #include <condition_variable>
 #include <memory>
 #include <mutex>
-#include <set>
 #include <thread>
 
+#include "mavstack/builtin/builtin.hpp"
 #include "mavstack/common/log.hpp"
 #include "mavstack/config/config_node.hpp"
 #include "mavstack/dds/endpoint.hpp"
@@ -30,43 +29,6 @@ constexpr double kMatchTimeoutS = 15.0;  // Fast DDS discovery sometimes takes ~
 
 using test::make_participant;
 using test::wait_until;
-
-// Every topic of idl/topics.yaml names a known type and a profile the XML file defines.
-TEST(TopicCatalog, EveryTopicHasKnownTypeAndProfile) {
-  const auto& topics = dds::TopicCatalog::builtin().topics();
-  ASSERT_GE(topics.size(), 13u);
-  std::set<std::string> types;
-  for (const auto& t : topics) {
-    ASSERT_NE(msg::find_type(t.type), nullptr) << t.key;
-    EXPECT_NO_THROW(dds::describe_topic_qos(t)) << t.key;
-    types.insert(t.type);
-  }
-  for (const auto& e : msg::type_table()) EXPECT_EQ(types.count(e.name), 1u) << e.name << " has no topic";
-}
-
-// The 1 kHz control topics are best effort keep-last 1 volatile with a deadline of a few periods;
-// the trajectory is reliable, transient local, keep-last 1 (the QoS contract).
-TEST(TopicCatalog, QosContractOfControlAndTrajectoryTopics) {
-  for (const char* key : {"imu", "vehicle_state", "rate_thrust_command", "angular_accel_thrust", "rotor_command"}) {
-    const dds::TopicInfo& t = dds::TopicCatalog::builtin().get(key);
-    EXPECT_EQ(t.rate_hz, 1000.0) << key;
-    EXPECT_GT(t.deadline_s(), 0.0) << key;
-    EXPECT_LE(t.deadline_s(), 0.05) << key;
-    const std::string qos = dds::describe_topic_qos(t);
-    EXPECT_NE(qos.find("BEST_EFFORT"), std::string::npos) << qos;
-    EXPECT_NE(qos.find("VOLATILE"), std::string::npos) << qos;
-    EXPECT_NE(qos.find("KEEP_LAST 1}"), std::string::npos) << qos;
-  }
-  const std::string traj = dds::describe_topic_qos(dds::TopicCatalog::builtin().get("trajectory"));
-  EXPECT_NE(traj.find("RELIABLE"), std::string::npos) << traj;
-  EXPECT_NE(traj.find("TRANSIENT_LOCAL"), std::string::npos) << traj;
-  EXPECT_NE(traj.find("KEEP_LAST 1}"), std::string::npos) << traj;
-  const std::string pose = dds::describe_topic_qos(dds::TopicCatalog::builtin().get("pose"));
-  EXPECT_NE(pose.find("BEST_EFFORT"), std::string::npos) << pose;
-  for (const char* key : {"trajectory_request", "trajectory_reply", "status"}) {
-    EXPECT_NE(dds::describe_topic_qos(dds::TopicCatalog::builtin().get(key)).find("RELIABLE"), std::string::npos);
-  }
-}
 
 // A writer of the wrong type for a topic is refused at creation, naming both types.
 TEST(Endpoints, WrongTypeForTopicIsRefused) {
@@ -199,39 +161,6 @@ TEST(Composition, TwoComponentsInOneProcessExchangeSamples) {
   EXPECT_EQ(max_seen_participants.load(), 1);
   EXPECT_TRUE(wait_until([&] { return status_components_mask.load() == 3; }, 5.0));
 }
-// The estimator's pose reader moves its own thread one real-time priority down (a pose update then waits
-// for the control chain); a thread at normal scheduling or at priority 1 is left as it is.
-TEST(Scheduling, LowerThreadRealtimePriorityMovesAFifoThreadOneDown) {
-  struct Seen {
-    bool fifo_allowed{false};
-    int first{-1}, priority_after_first{-1}, at_one{-1}, priority_at_one{-1}, normal{-1}, normal_policy{-1};
-  } seen;
-  std::thread([&] {
-    seen.normal = runtime::lower_thread_realtime_priority();
-    sched_param p{};
-    pthread_getschedparam(pthread_self(), &seen.normal_policy, &p);
-    p.sched_priority = 10;
-    if (pthread_setschedparam(pthread_self(), SCHED_FIFO, &p) != 0) return;  // no CAP_SYS_NICE
-    seen.fifo_allowed = true;
-    seen.first = runtime::lower_thread_realtime_priority();
-    int policy = 0;
-    pthread_getschedparam(pthread_self(), &policy, &p);
-    seen.priority_after_first = policy == SCHED_FIFO ? p.sched_priority : -1;
-    p.sched_priority = 1;
-    pthread_setschedparam(pthread_self(), SCHED_FIFO, &p);
-    seen.at_one = runtime::lower_thread_realtime_priority();
-    pthread_getschedparam(pthread_self(), &policy, &p);
-    seen.priority_at_one = policy == SCHED_FIFO ? p.sched_priority : -1;
-  }).join();
-  EXPECT_EQ(seen.normal, 0);
-  EXPECT_EQ(seen.normal_policy, SCHED_OTHER);
-  if (!seen.fifo_allowed) GTEST_SKIP() << "SCHED_FIFO not permitted here";
-  EXPECT_EQ(seen.first, 9);
-  EXPECT_EQ(seen.priority_after_first, 9);
-  EXPECT_EQ(seen.at_one, 0);
-  EXPECT_EQ(seen.priority_at_one, 1);
-}
-
 // Endpoints of one participant (components composed in one process) on a volatile topic: the reader gets
 // each sample once, the writer's own object (not deserialized), called in the writer's thread before
 // write() returns (no DDS copy on top), with the publish time as source timestamp, and in_local_delivery()

@@ -12,7 +12,6 @@
 #include "mavstack/common/log.hpp"
 #include "mavstack/estimation/ekf.hpp"
 #include "mavstack/msg/status.h"
-#include "mavstack/runtime/process.hpp"
 #include "mavstack/runtime/step_responder.hpp"
 
 namespace mavstack::estimation {
@@ -43,21 +42,12 @@ class EstimationNode : public runtime::Component {
           }
           log::warn(name_, "reset on request " + std::to_string(r.request_id()) + ": re-initializing from the next poses");
         }),
-        pose_reader_(ctx.participant, "pose",
-                     [this](const msg::PoseMeasurement& p, const dds::SampleInfo&) {
-          // Unordered (data sharing), this reader has a DDS thread of its own: one real-time priority below
-          // the process's, a pose update waits until the chain sharing its CPU has answered the IMU sample.
-          // Ordered, it shares the imu reader's thread; composed, it runs in the plant's: both keep theirs.
-          static thread_local bool scheduled = false;
-          if (!ordered_ && !scheduled && !dds::in_local_delivery()) {
-            scheduled = true;
-            runtime::lower_thread_realtime_priority();
-          }
+        pose_reader_(ctx.participant, "pose", [this](const msg::PoseMeasurement& p, const dds::SampleInfo&) {
           std::lock_guard<std::mutex> lock(mutex_);
           if (held_poses_.size() == kMaxHeldPoses) held_poses_.erase(held_poses_.begin());
           held_poses_.push_back(to_core(p));
           fuse_held_poses();
-        }, inputs(ordered_)),
+        }, pose_input(ordered_)),
         imu_reader_(ctx.participant, "imu", [this](const msg::ImuSample& imu, const dds::SampleInfo&) {
           const ImuInput input = to_core(imu);
           // The plant asks for a step again when its answer is late: the state first published for it, not
@@ -115,6 +105,14 @@ class EstimationNode : public runtime::Component {
   static dds::EndpointOptions inputs(bool ordered) {
     dds::EndpointOptions o;
     o.in_write_order = ordered;
+    return o;
+  }
+  // Unordered (data sharing), the pose reader has a DDS thread of its own: one real-time priority below the
+  // process's, a pose update waits until the chain sharing its CPU has answered the IMU sample. Ordered, it
+  // shares the imu reader's thread; composed, it runs in the plant's: both keep theirs.
+  static dds::EndpointOptions pose_input(bool ordered) {
+    dds::EndpointOptions o = inputs(ordered);
+    o.listener_below_process_priority = !ordered;
     return o;
   }
   static constexpr std::size_t kMaxHeldPoses = 64;  // a few seconds of 20 Hz poses without IMU

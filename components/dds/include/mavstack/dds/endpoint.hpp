@@ -1,5 +1,6 @@
 #pragma once
-// Typed writers and readers over a type-erased core (src/endpoint.cpp holds all Fast DDS code).
+// Typed writers and readers over a type-erased core (src/writer_core.cpp, src/reader_core.cpp hold the
+// Fast DDS code).
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -19,6 +20,11 @@ struct EndpointOptions {
   // so get the samples of one writing participant in the order it wrote them, across topics (one port,
   // one receive thread). Same-process delivery (LocalRoute) is unaffected.
   bool in_write_order{false};
+  // Reader: the first callback that runs in a DDS listener thread moves that thread one SCHED_FIFO priority
+  // below its own (the process's, which it inherited), so that this reader's work waits for a control
+  // chain that shares its CPU; once per thread, and only a thread at SCHED_FIFO above 1. Callbacks in a
+  // writer's thread (same-process delivery, in_local_delivery()) leave that thread as it is.
+  bool listener_below_process_priority{false};
 };
 
 struct SampleInfo {
@@ -102,7 +108,7 @@ class Writer {
 
 /// Calls `callback` for every received sample of a catalog topic: on the DDS listener thread, or, for a writer
 /// of the same participant on a volatile topic, in the writer's thread before its write() returns (see
-/// LocalRoute in src/fastdds_runtime.cpp). Callbacks of one reader never run concurrently.
+/// LocalRoute in src/local_route.hpp). Callbacks of one reader never run concurrently.
 template <class T>
 class Reader {
  public:
