@@ -2,7 +2,7 @@
 add_library(mavstack_report src/flight_report.cpp src/report_output.cpp src/report_plots.cpp)
 add_library(mavstack::report ALIAS mavstack_report)
 target_include_directories(mavstack_report PUBLIC include)
-target_link_libraries(mavstack_report PUBLIC Eigen3::Eigen PRIVATE mavstack::common)
+target_link_libraries(mavstack_report PUBLIC Eigen3::Eigen mavstack::common)
 
 # MCAP -> Recording: decodes the recorded CDR with the generated types.
 add_library(mavstack_report_loader mcap/recording_loader.cpp)

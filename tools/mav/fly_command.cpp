@@ -1,24 +1,18 @@
 #include "fly_command.hpp"
 
-#include "spawn_self.hpp"
-
 #include <signal.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
-#include <cmath>
 #include <condition_variable>
 #include <cstdio>
-#include <filesystem>
 #include <map>
 #include <memory>
 #include <mutex>
-#include <optional>
 #include <thread>
 
-#include "mavstack/common/clock.hpp"
 #include "mavstack/common/eigen_arrays.hpp"
 #include "mavstack/config/config_node.hpp"
 #include "mavstack/dds/endpoint.hpp"
@@ -28,106 +22,21 @@
 #include "mavstack/msg/trajectory.h"
 #include "mavstack/recorder/recorder.hpp"
 #include "mavstack/runtime/deployment.hpp"
-#include "mavstack/sim/sim_config.hpp"
-#include "mavstack/vehicle/vehicle_description.hpp"
-#include "mavstack/trajectory/trajectory_request_config.hpp"
+#include "mavstack/scenario/flight_metrics.hpp"
+#include "mavstack/scenario/phase_schedule.hpp"
+#include "mavstack/scenario/scenario.hpp"
+#include "mavstack/scenario/scenario_overrides.hpp"
+#include "cli_args.hpp"
+#include "fly_output.hpp"
+#include "spawn_self.hpp"
 #include "trajectory_conversions.hpp"
 #include "trajectory_service_conversions.hpp"
 
 namespace mavstack::tools {
 namespace {
-constexpr int kExitConfig = 2;
-
-struct Phase {
-  std::string name;
-  std::optional<trajectory::TrajectoryRequest> request;  // trajectory phase
-  double duration_s{0.0};                                // hover: hold time; trajectory: settle time after it
-};
-
-struct Scenario {
-  std::string name;
-  std::string deployment;
-  double timeout_s{900.0};
-  std::vector<Phase> phases;
-  // Overrides of the deployment's configs; empty: as the deployment has them.
-  std::string vehicle;                   // every component's `vehicle` (absolute path)
-  std::optional<std::uint64_t> seed;     // the plant's noise seed
-  std::string mode;                      // lockstep or realtime
-  std::optional<std::string> sim_yaml;   // laid over the plant's sim config (sensors, wind, faults)
-  std::vector<std::string> sets;         // raw COMPONENT.KEY=VALUE overrides
-};
-
-Scenario load_scenario(const config::ConfigNode& root) {
-  root.reject_unknown_keys({"scenario", "phases"});
-  const config::ConfigNode head = root.child("scenario");
-  head.reject_unknown_keys({"name", "deployment", "timeout_s", "vehicle", "seed", "mode", "sim", "set"});
-  Scenario s;
-  s.name = head.read_required<std::string>("name");
-  head.check(!s.name.empty() && s.name.size() <= 64, "name", "must be 1 to 64 characters (FlightPhase.scenario)");
-  s.deployment = head.resolve_path(head.read_required<std::string>("deployment"));
-  head.read_optional("timeout_s", &s.timeout_s);
-  head.check(s.timeout_s > 0.0, "timeout_s", "must be > 0");
-  if (head.has("vehicle")) {
-    s.vehicle = std::filesystem::absolute(head.resolve_path(head.read_required<std::string>("vehicle"))).string();
-    vehicle::load_vehicle_file(s.vehicle);  // a bad vehicle is this file's error, before anything starts
-  }
-  if (head.has("seed")) s.seed = head.read_required<std::uint64_t>("seed");
-  if (head.has("mode")) {
-    s.mode = head.read_required<std::string>("mode");
-    head.check(s.mode == "lockstep" || s.mode == "realtime", "mode", "expected lockstep or realtime, got '" + s.mode + "'");
-  }
-  if (head.has("sim")) {
-    // Validated here, over the defaults, so that its errors name this file and line.
-    sim::load_sim_config(head.child("sim"));
-    s.sim_yaml = head.child("sim").to_flow_yaml();
-  }
-  if (head.has("set")) s.sets = head.read_required<std::vector<std::string>>("set");
-  const config::ConfigNode list = root.child("phases");
-  if (!list.is_sequence() || list.size() == 0) list.fail("expected a non-empty list of phases");
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    const config::ConfigNode p = list.at(i);
-    p.reject_unknown_keys({"name", "trajectory", "hover_s", "settle_s"});
-    Phase ph;
-    ph.name = p.read_required<std::string>("name");
-    p.check(!ph.name.empty() && ph.name.size() <= 64, "name", "must be 1 to 64 characters (FlightPhase.name)");
-    p.check(p.has("trajectory") != p.has("hover_s"), "trajectory", "a phase has either trajectory or hover_s");
-    if (p.has("trajectory")) {
-      ph.request = trajectory::load_trajectory_request(
-          config::ConfigNode::load_file(p.resolve_path(p.read_required<std::string>("trajectory"))));
-      p.read_optional("settle_s", &ph.duration_s);
-      p.check(ph.duration_s >= 0.0, "settle_s", "must be >= 0");
-    } else {
-      ph.duration_s = p.read_required<double>("hover_s");
-      p.check(ph.duration_s > 0.0, "hover_s", "must be > 0");
-    }
-    s.phases.push_back(std::move(ph));
-  }
-  return s;
-}
-
-struct PhaseStats {
-  std::string name;
-  std::uint64_t samples{0};
-  Eigen::Vector3d sum_sq{Eigen::Vector3d::Zero()};
-  double max_m{0.0};
-  Eigen::Vector3d max_axis_m{Eigen::Vector3d::Zero()};
-  std::uint64_t first_ns{0}, last_ns{0};
-  void add(std::uint64_t stamp, const Eigen::Vector3d& e) {
-    if (samples++ == 0) first_ns = stamp;
-    last_ns = stamp;
-    sum_sq += e.cwiseAbs2();
-    max_m = std::max(max_m, e.norm());
-    max_axis_m = max_axis_m.cwiseMax(e.cwiseAbs());
-  }
-  double rms_m() const { return samples ? std::sqrt(sum_sq.sum() / static_cast<double>(samples)) : 0.0; }
-  Eigen::Vector3d rms_axis_m() const {
-    return samples ? Eigen::Vector3d((sum_sq / static_cast<double>(samples)).cwiseSqrt()) : Eigen::Vector3d::Zero();
-  }
-  double duration_s() const { return static_cast<double>(last_ns - first_ns) * 1e-9; }
-};
-
 // Everything the DDS callbacks share with the phase loop.
 struct Flight {
+  explicit Flight(const scenario::Scenario& s) : metrics(s.phases) {}
   std::mutex m;
   std::condition_variable cv;
   std::uint64_t truth_ns{0};
@@ -136,56 +45,21 @@ struct Flight {
   std::uint64_t state_ok_ns{0};
   std::map<std::uint64_t, msg::TrajectoryReply> replies;
   std::map<std::uint64_t, trajectory::StampedTrajectory> by_request;  // trajectories by request id
-  std::vector<trajectory::StampedTrajectory> flown;  // accepted, in start order
-  // Phase windows [start, end) in simulated time; a ground-truth sample counts for the phase it falls in.
-  std::vector<PhaseStats>* stats{nullptr};
-  std::vector<std::uint64_t> window_start, window_end;
+  scenario::FlightMetrics metrics;  // fed while measuring: from the first window on, until the last has passed
+  bool measuring{false};
 };
 
-// The reference as the controller flies it: the latest trajectory that has started, held at its end;
-// before the first one, the vehicle where it is (no error counted there anyway).
-Eigen::Vector3d reference_at(const Flight& f, std::uint64_t stamp, const Eigen::Vector3d& truth) {
-  for (auto it = f.flown.rbegin(); it != f.flown.rend(); ++it) {
-    if (stamp >= it->start_time_ns) return it->polynomial.sample(static_cast<double>(stamp - it->start_time_ns) * 1e-9).p_W;
-  }
-  return truth;
-}
-
-// The scenario's overrides as --set texts for `mav launch`, found by component type in the deployment.
+// The scenario's overrides (scenario::deployment_overrides on the deployment's components), checked:
+// the deployment loads with them and each applies to some component.
 // @throws std::invalid_argument if one applies to nothing (e.g. a seed but no plant), config::ConfigError
 // if the deployment does not load with them.
-std::vector<std::string> deployment_overrides(const Scenario& s, bool recording) {
+std::vector<std::string> checked_overrides(const scenario::Scenario& s, bool recording) {
   const runtime::Deployment plain = runtime::load_deployment_file(s.deployment, runtime::builtin_registry());
-  std::vector<std::string> sets;
-  bool plant = false;
+  std::vector<scenario::DeployedComponent> components;
   for (const auto& p : plain.processes) {
-    for (const auto& c : p.spec.components) {
-      if (c.type == "plant") {
-        plant = true;
-        // The clock starts once this runner reads ground truth, and the recorder, if any, reads every
-        // topic the plant waits for: nothing is missed, and the recorder does not count as a stack reader.
-        sets.push_back(c.name + ".wait_for_truth_readers=1");
-        if (recording) sets.push_back(c.name + ".extra_readers=1");
-        if (s.seed) sets.push_back(c.name + ".sim.seed=" + std::to_string(*s.seed));
-        if (!s.mode.empty()) sets.push_back(c.name + ".mode=" + s.mode);
-        if (s.sim_yaml) sets.push_back(c.name + ".sim=" + *s.sim_yaml);
-      }
-      // Lockstep: the rate loop answers each command with its IMU sample; real time: it runs on every sample.
-      if (c.type == "rate_controller" && !s.mode.empty()) {
-        sets.push_back(c.name + ".trigger=" + std::string(s.mode == "lockstep" ? "command" : "imu"));
-      }
-      // Lockstep: the estimator's inputs in write order (the same flight in every deployment); real time:
-      // each on its own delivery thread (lower latency; there is no one flight to reproduce).
-      if (c.type == "estimator" && !s.mode.empty()) {
-        sets.push_back(c.name + ".ordered_inputs=" + std::string(s.mode == "lockstep" ? "true" : "false"));
-      }
-    }
+    for (const auto& c : p.spec.components) components.push_back({c.name, c.type});
   }
-  if (!plant && (s.seed || !s.mode.empty() || s.sim_yaml)) {
-    throw std::invalid_argument("scenario sets seed, mode or sim, but " + s.deployment + " has no plant");
-  }
-  if (!s.vehicle.empty()) sets.push_back("*.vehicle=" + s.vehicle);
-  sets.insert(sets.end(), s.sets.begin(), s.sets.end());
+  const std::vector<std::string> sets = scenario::deployment_overrides(s, components, recording);
   std::vector<runtime::ConfigOverride> overrides;
   for (const auto& t : sets) overrides.push_back(runtime::parse_override(t));
   const runtime::Deployment d = runtime::load_deployment_file(s.deployment, runtime::builtin_registry(), overrides);
@@ -194,55 +68,64 @@ std::vector<std::string> deployment_overrides(const Scenario& s, bool recording)
   runtime::check_overrides_applied(overrides, specs);
   return sets;
 }
+
+int usage() {
+  std::fprintf(stderr,
+               "usage: mav fly SCENARIO.yaml [--deploy DEPLOY.yaml] [--domain N] [--record FILE.mcap] [--json] [--check]\n"
+               "  --check  validate the scenario, its trajectory files and its deployment with the overrides; fly nothing\n");
+  return kExitUsage;
+}
 }  // namespace
 
-int run_fly(const std::vector<std::string>& in, const std::atomic<bool>& stop) {
-  std::vector<std::string> args = in;
+int run_fly(const std::vector<std::string>& args, const std::atomic<bool>& stop) {
   std::string deploy_override, domain_text, record_path;
   bool json = false, check_only = false;
-  for (std::size_t i = 0; i < args.size();) {
-    if ((args[i] == "--deploy" || args[i] == "--domain" || args[i] == "--record") && i + 1 < args.size()) {
-      (args[i] == "--deploy" ? deploy_override : args[i] == "--domain" ? domain_text : record_path) = args[i + 1];
-      args.erase(args.begin() + static_cast<long>(i), args.begin() + static_cast<long>(i) + 2);
-    } else if (args[i] == "--json" || args[i] == "--check") {
-      (args[i] == "--json" ? json : check_only) = true;
-      args.erase(args.begin() + static_cast<long>(i));
-    } else {
-      ++i;
-    }
-  }
-  if (args.size() != 1) {
-    std::fprintf(stderr,
-                 "usage: mav fly SCENARIO.yaml [--deploy DEPLOY.yaml] [--domain N] [--record FILE.mcap] [--json] [--check]\n"
-                 "  --check  validate the scenario, its trajectory files and its deployment with the overrides; fly nothing\n");
-    return kExitConfig;
-  }
-  Scenario scenario;
+  std::vector<std::string> files;
   try {
-    scenario = load_scenario(config::ConfigNode::load_file(args[0]));
+    files = ArgParser()
+                .value("--deploy", &deploy_override)
+                .value("--domain", &domain_text)
+                .value("--record", &record_path)
+                .flag("--json", &json)
+                .flag("--check", &check_only)
+                .parse(args);
+  } catch (const UsageError&) {
+    return usage();
+  }
+  if (files.size() != 1) return usage();
+  const std::string& file = files[0];
+  scenario::Scenario scenario;
+  try {
+    scenario = scenario::load_scenario(config::ConfigNode::load_file(file));
   } catch (const config::ConfigError& e) {
     std::fprintf(stderr, "%s\n", e.what());
-    return kExitConfig;
+    return kExitUsage;
   }
   if (!deploy_override.empty()) scenario.deployment = deploy_override;
   std::vector<std::string> sets;
   try {
-    sets = deployment_overrides(scenario, !record_path.empty());
+    sets = checked_overrides(scenario, !record_path.empty());
   } catch (const config::ConfigError& e) {
     std::fprintf(stderr, "%s\n", e.what());
-    return kExitConfig;
+    return kExitUsage;
   } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "mav fly: %s: %s\n", args[0].c_str(), e.what());
-    return kExitConfig;
+    std::fprintf(stderr, "mav fly: %s: %s\n", file.c_str(), e.what());
+    return kExitUsage;
   }
   if (check_only) {
-    std::printf("%s: ok (%zu phases, deployment %s, %zu overrides)\n", args[0].c_str(), scenario.phases.size(),
+    std::printf("%s: ok (%zu phases, deployment %s, %zu overrides)\n", file.c_str(), scenario.phases.size(),
                 scenario.deployment.c_str(), sets.size());
     return 0;
   }
-  const int domain = domain_text.empty() ? dds::default_domain_id() : std::stoi(domain_text);
+  int domain = dds::default_domain_id();
+  try {
+    if (!domain_text.empty()) domain = parse_domain(domain_text);
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "mav fly: %s\n", e.what());
+    return kExitUsage;
+  }
 
-  Flight flight;
+  Flight flight(scenario);
   dds::ParticipantOptions o;
   o.domain_id = domain;
   o.name = "mav_fly";
@@ -268,13 +151,7 @@ int run_fly(const std::vector<std::string>& in, const std::atomic<bool>& stop) {
     return std::make_unique<dds::Reader<msg::GroundTruth>>(participant, "ground_truth", [&](const msg::GroundTruth& g, const dds::SampleInfo&) {
     std::lock_guard<std::mutex> lock(flight.m);
     const std::uint64_t stamp = g.header().stamp_ns();
-    const Eigen::Vector3d p = to_eigen(g.p_W());
-    for (std::size_t i = 0; flight.stats != nullptr && i < flight.window_start.size(); ++i) {
-      if (stamp >= flight.window_start[i] && stamp < flight.window_end[i]) {
-        (*flight.stats)[i].add(stamp, p - reference_at(flight, stamp, p));
-        break;
-      }
-    }
+    if (flight.measuring) flight.metrics.add_truth(stamp, to_eigen(g.p_W()));
     flight.truth_ns = std::max(flight.truth_ns, stamp);
     flight.truth_seen = true;
     flight.cv.notify_all();
@@ -325,7 +202,6 @@ int run_fly(const std::vector<std::string>& in, const std::atomic<bool>& stop) {
     return true;
   };
 
-  std::vector<PhaseStats> stats(scenario.phases.size());
   std::string failure;
   requests.wait_for_matched(1, 20.0);
   if (rec && !rec->wait_for_writers({"trajectory_request", "trajectory_reply", "flight_phase", "trajectory", "imu",
@@ -346,42 +222,35 @@ int run_fly(const std::vector<std::string>& in, const std::atomic<bool>& stop) {
     }
   }
   states.reset();
-  // Phase boundaries are fixed in simulated time, so that a lockstep flight does not depend on how fast
-  // this process reacts: each request is stamped with its phase's start (the service starts the trajectory
-  // there) and sent once the previous trajectory has finished moving, i.e. during the previous phase's
-  // settle or hover time, before its start.
-  // The first phase starts on the first whole second at least kLeadS after the estimator's first ok state
-  // (whole: this runner's best-effort reader may miss the first ok states), a point in simulated time that
-  // makes two lockstep flights of one scenario the same flight, whatever the deployment.
-  constexpr std::uint64_t kLeadS = 2;
-  std::uint64_t next_start = 0;
-  std::uint64_t motion_end = 0;   // end of the last trajectory's motion
+  // Phase boundaries are fixed in simulated time (scenario::PhaseSchedule): each request is stamped with its
+  // phase's start and sent once the previous trajectory has finished moving.
+  std::uint64_t first_start = 0;
   {
     std::lock_guard<std::mutex> lock(flight.m);
-    next_start = (flight.state_ok_ns / 1'000'000'000ull + kLeadS + 1) * 1'000'000'000ull;
-    if (flight.truth_ns + 100'000'000ull >= next_start) {  // the waits above took longer (real time, slow start)
+    const scenario::FirstPhaseStart first = scenario::first_phase_start(flight.state_ok_ns, flight.truth_ns);
+    if (first.late) {  // the waits above took longer (real time, slow start)
       std::fprintf(stderr, "[warn] [fly] first phase starts late (t = %.3f s): not deterministic\n",
                    static_cast<double>(flight.truth_ns) * 1e-9);
-      next_start = flight.truth_ns + 500'000'000ull;
     }
-    flight.stats = &stats;
-    for (std::size_t i = 0; i < scenario.phases.size(); ++i) stats[i].name = scenario.phases[i].name;
+    first_start = first.start_ns;
+    flight.measuring = true;
   }
-  for (std::size_t i = 0; i < scenario.phases.size() && failure.empty(); ++i) {
-    const Phase& phase = scenario.phases[i];
+  scenario::PhaseSchedule schedule(scenario.phases, first_start);
+  while (!schedule.done() && failure.empty()) {
+    const scenario::Phase& phase = schedule.next();
     std::unique_lock<std::mutex> lock(flight.m);
-    const std::uint64_t start = next_start;
-    std::uint64_t end = 0;
+    const scenario::PhaseWindow* window = nullptr;
     if (phase.request) {
-      if (!wait_for(lock, [&] { return flight.truth_ns >= motion_end; }, scenario.timeout_s)) {
+      if (!wait_for(lock, [&] { return flight.truth_ns >= schedule.motion_end_ns(); }, scenario.timeout_s)) {
         failure = "phase '" + phase.name + "': the previous trajectory did not finish";
         break;
       }
+      const std::uint64_t start = schedule.next_start_ns();
       if (flight.truth_ns >= start) {
         std::fprintf(stderr, "[warn] [fly] phase '%s' requested late (t = %.3f s > start %.3f s): not deterministic\n",
                      phase.name.c_str(), static_cast<double>(flight.truth_ns) * 1e-9, static_cast<double>(start) * 1e-9);
       }
-      const std::uint64_t id = i + 1;
+      const std::uint64_t id = schedule.next_request_id();
       msg::TrajectoryRequest r = trajectory::to_msg(*phase.request, id, false, start);
       lock.unlock();
       requests.publish(r);
@@ -396,48 +265,41 @@ int run_fly(const std::vector<std::string>& in, const std::atomic<bool>& stop) {
         break;
       }
       const trajectory::StampedTrajectory& t = flight.by_request[id];
-      flight.flown.push_back(t);
-      motion_end = t.start_time_ns + static_cast<std::uint64_t>(t.polynomial.duration() * 1e9);
-      end = motion_end + static_cast<std::uint64_t>(phase.duration_s * 1e9);
-      flight.window_start.push_back(t.start_time_ns);
+      flight.metrics.add_trajectory(t.polynomial, t.start_time_ns);
+      window = &schedule.fly(t.start_time_ns, t.polynomial.duration());
     } else {
-      end = start + static_cast<std::uint64_t>(phase.duration_s * 1e9);
-      flight.window_start.push_back(start);
+      window = &schedule.hold();
     }
-    flight.window_end.push_back(end);
-    next_start = end;
+    flight.metrics.add_window(*window);
     msg::FlightPhase fp;
-    fp.header().stamp_ns(flight.window_start.back());
-    fp.header().sample_stamp_ns(flight.window_start.back());
+    fp.header().stamp_ns(window->start_ns);
+    fp.header().sample_stamp_ns(window->start_ns);
     fp.scenario(scenario.name);
-    fp.index(static_cast<std::uint16_t>(i));
-    fp.name(phase.name);
-    fp.start_ns(flight.window_start.back());
-    fp.end_ns(end);
-    fp.request_id(phase.request ? i + 1 : 0);
+    fp.index(static_cast<std::uint16_t>(window->index));
+    fp.name(window->name);
+    fp.start_ns(window->start_ns);
+    fp.end_ns(window->end_ns);
+    fp.request_id(window->request_id);
     lock.unlock();
     phases.publish(fp);
   }
+  std::vector<scenario::PhaseMetrics> metrics;
   {
     // The last phase's window must have passed before the deployment stops.
     std::unique_lock<std::mutex> lock(flight.m);
-    if (failure.empty() && !wait_for(lock, [&] { return flight.truth_ns >= next_start; }, scenario.timeout_s)) {
+    if (failure.empty() && !wait_for(lock, [&] { return flight.truth_ns >= schedule.next_start_ns(); }, scenario.timeout_s)) {
       failure = "the flight did not complete (timeout, signal or deployment ended)";
     }
-    flight.stats = nullptr;
+    flight.measuring = false;
+    metrics = flight.metrics.phases();
   }
-  if (!json) {
-    for (const PhaseStats& st : stats) {
-      std::fprintf(stderr, "[info] [fly] %-10s rms %.4f m  max %.4f m  (x %.4f, y %.4f, z %.4f)  %.2f s\n", st.name.c_str(),
-                   st.rms_m(), st.max_m, st.rms_axis_m().x(), st.rms_axis_m().y(), st.rms_axis_m().z(), st.duration_s());
-    }
-  }
+  if (!json) std::fputs(fly_log_lines(metrics).c_str(), stderr);
   if (rec) {
     // The recorder reads over UDP and can trail this runner's own reader: let it catch up with the end of
     // the last window (ground truth at its nominal rate from t = 0), plus 50 ms for the other topics'
     // samples of the last steps, so that every phase is whole in the recording (mav report's RMS).
     const double truth_hz = dds::TopicCatalog::builtin().get("ground_truth").rate_hz;
-    const auto want = static_cast<std::uint64_t>((static_cast<double>(next_start) * 1e-9 + 0.05) * truth_hz);
+    const auto want = static_cast<std::uint64_t>((static_cast<double>(schedule.next_start_ns()) * 1e-9 + 0.05) * truth_hz);
     const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(5);
     const auto truth_recorded = [&] {
       for (const auto& c : rec->counts()) {
@@ -470,26 +332,7 @@ int run_fly(const std::vector<std::string>& in, const std::atomic<bool>& stop) {
                  sim_s, sim_s > 0.0 ? cpu_s / sim_s * 1e3 : 0.0);
   }
 
-  if (json) {
-    std::printf("{\"scenario\": \"%s\", \"completed\": %s, \"phases\": [", scenario.name.c_str(), failure.empty() ? "true" : "false");
-    for (std::size_t i = 0; i < stats.size(); ++i) {
-      const PhaseStats& s = stats[i];
-      const Eigen::Vector3d a = s.rms_axis_m();
-      const Eigen::Vector3d& mx = s.max_axis_m;
-      std::printf("%s{\"name\": \"%s\", \"rms_m\": %.9g, \"max_m\": %.9g, \"rms_axis_m\": [%.9g, %.9g, %.9g], "
-                  "\"max_axis_m\": [%.9g, %.9g, %.9g], \"duration_s\": %.6g, \"samples\": %llu}",
-                  i ? ", " : "", s.name.c_str(), s.rms_m(), s.max_m, a.x(), a.y(), a.z(), mx.x(), mx.y(), mx.z(),
-                  s.duration_s(), static_cast<unsigned long long>(s.samples));
-    }
-    std::printf("]}\n");
-  } else {
-    std::printf("%-10s %10s %10s %10s %10s %10s %9s\n", "phase", "rms (m)", "max (m)", "rms x", "rms y", "rms z", "time (s)");
-    for (const PhaseStats& s : stats) {
-      const Eigen::Vector3d a = s.rms_axis_m();
-      std::printf("%-10s %10.4f %10.4f %10.4f %10.4f %10.4f %9.2f\n", s.name.c_str(), s.rms_m(), s.max_m, a.x(), a.y(), a.z(),
-                  s.duration_s());
-    }
-  }
+  std::fputs(json ? fly_json(scenario.name, failure.empty(), metrics).c_str() : fly_table(metrics).c_str(), stdout);
   if (!failure.empty()) {
     std::fprintf(stderr, "mav fly: %s\n", failure.c_str());
     return 1;

@@ -4,72 +4,73 @@
 #include <cstdio>
 #include <string>
 
+#include "mavstack/common/json_writer.hpp"
+
 namespace mavstack::report {
 namespace {
-std::string num(double v, const char* format = "%.12g") {
-  if (!std::isfinite(v)) return "null";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, v);
-  return buf;
-}
+using json::JsonWriter;
 
-std::string num(std::uint64_t v) { return std::to_string(v); }
-
-std::string quoted(const std::string& s) {
-  std::string o = "\"";
-  for (const char c : s) {
-    if (c == '"' || c == '\\') {
-      o += '\\';
-      o += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      o += buf;
-    } else {
-      o += c;
-    }
-  }
-  return o + "\"";
-}
-
-std::string vec(const Eigen::Vector3d& v) { return "[" + num(v.x()) + ", " + num(v.y()) + ", " + num(v.z()) + "]"; }
-
-template <class T, class F>
-std::string list(const std::vector<T>& items, F item, const char* separator = ",\n    ") {
-  std::string o = "[";
-  for (std::size_t i = 0; i < items.size(); ++i) o += (i ? separator : "") + item(items[i]);
-  return o + "]";
-}
+constexpr const char* kNumber = "%.12g";  // every number of report.json unless noted
 
 double seconds(std::uint64_t ns) { return static_cast<double>(ns) * 1e-9; }
 
-std::string phase_json(const PhaseReport& p) {
+void vec(JsonWriter& w, const Eigen::Vector3d& v) { w.numbers(v.data(), 3, kNumber); }
+
+// An array whose elements after the first start a new line.
+template <class T, class F>
+void list(JsonWriter& w, const std::vector<T>& items, F item) {
+  w.begin_array();
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    if (i) w.line_break("    ");
+    item(w, items[i]);
+  }
+  w.end_array();
+}
+
+void phase_json(JsonWriter& w, const PhaseReport& p) {
   const ErrorStats& t = p.tracking;
   const ErrorStats& e = p.estimate;
-  return "{\"name\": " + quoted(p.name) + ", \"start_s\": " + num(seconds(p.start_ns)) +
-         ", \"end_s\": " + num(seconds(p.end_ns)) + ", \"duration_s\": " + num(t.duration_s()) +
-         ", \"samples\": " + num(t.samples) + ", \"truth_samples\": " + num(p.truth_samples) +
-         ", \"expected_samples\": " + num(p.expected_samples, "%.0f") + ", \"rms_m\": " + num(t.rms_m()) +
-         ", \"max_m\": " + num(t.max_m) + ", \"rms_axis_m\": " + vec(t.rms_axis_m()) +
-         ", \"max_axis_m\": " + vec(t.max_axis_m) + ", \"estimate_samples\": " + num(e.samples) +
-         ", \"estimate_rms_axis_m\": " + vec(e.rms_axis_m()) + ", \"estimate_max_axis_m\": " + vec(e.max_axis_m) + "}";
+  w.begin_object().key("name").string(p.name);
+  w.key("start_s").number(seconds(p.start_ns), kNumber).key("end_s").number(seconds(p.end_ns), kNumber);
+  w.key("duration_s").number(t.duration_s(), kNumber).key("samples").integer(t.samples);
+  w.key("truth_samples").integer(p.truth_samples).key("expected_samples").number(p.expected_samples, "%.0f");
+  w.key("rms_m").number(t.rms_m(), kNumber).key("max_m").number(t.max_m, kNumber);
+  w.key("rms_axis_m");
+  vec(w, t.rms_axis_m());
+  w.key("max_axis_m");
+  vec(w, t.max_axis_m);
+  w.key("estimate_samples").integer(e.samples).key("estimate_rms_axis_m");
+  vec(w, e.rms_axis_m());
+  w.key("estimate_max_axis_m");
+  vec(w, e.max_axis_m);
+  w.end_object();
 }
 
-std::string topic_json(const TopicReport& t) {
-  return "{\"topic\": " + quoted(t.topic) + ", \"writer\": " + quoted(t.writer) + ", \"count\": " + num(t.count) +
-         ", \"first_stamp_s\": " + num(seconds(t.first_stamp_ns)) +
-         ", \"last_stamp_s\": " + num(seconds(t.last_stamp_ns)) + ", \"rate_hz\": " + num(t.rate_hz) +
-         ", \"nominal_hz\": " + num(t.nominal_hz) + ", \"rate_ratio\": " + num(t.rate_ratio) +
-         ", \"wall_rate_hz\": " + num(t.wall_rate_hz) + ", \"numbered\": " + (t.numbered ? "true" : "false") +
-         ", \"first_seq\": " + num(t.first_seq) + ", \"last_seq\": " + num(t.last_seq) +
-         ", \"missing_before_first\": " + num(t.missing_before_first) + ", \"seq_gaps\": " + num(t.seq_gaps) +
-         ", \"lost_in_gaps\": " + num(t.lost_in_gaps) + ", \"duplicates\": " + num(t.duplicates) + "}";
+void topic_json(JsonWriter& w, const TopicReport& t) {
+  w.begin_object().key("topic").string(t.topic).key("writer").string(t.writer).key("count").integer(t.count);
+  w.key("first_stamp_s").number(seconds(t.first_stamp_ns), kNumber);
+  w.key("last_stamp_s").number(seconds(t.last_stamp_ns), kNumber).key("rate_hz").number(t.rate_hz, kNumber);
+  w.key("nominal_hz").number(t.nominal_hz, kNumber).key("rate_ratio").number(t.rate_ratio, kNumber);
+  w.key("wall_rate_hz").number(t.wall_rate_hz, kNumber).key("numbered").boolean(t.numbered);
+  w.key("first_seq").integer(t.first_seq).key("last_seq").integer(t.last_seq);
+  w.key("missing_before_first").integer(t.missing_before_first).key("seq_gaps").integer(t.seq_gaps);
+  w.key("lost_in_gaps").integer(t.lost_in_gaps).key("duplicates").integer(t.duplicates).end_object();
 }
 
-std::string latency_json(const LatencyReport& l) {
-  const auto value = [&](double v) { return l.count ? num(v, "%.3f") : std::string("null"); };
-  return "{\"hop\": " + quoted(l.hop) + ", \"count\": " + num(l.count) + ", \"p50\": " + value(l.p50_us) +
-         ", \"p99\": " + value(l.p99_us) + ", \"max\": " + value(l.max_us) + "}";
+void latency_json(JsonWriter& w, const LatencyReport& l) {
+  const auto value = [&](const char* key, double v) {
+    w.key(key);
+    if (l.count) {
+      w.number(v, "%.3f");
+    } else {
+      w.null();
+    }
+  };
+  w.begin_object().key("hop").string(l.hop).key("count").integer(l.count);
+  value("p50", l.p50_us);
+  value("p99", l.p99_us);
+  value("max", l.max_us);
+  w.end_object();
 }
 
 std::string html_escape(const std::string& s) {
@@ -143,18 +144,30 @@ const std::vector<std::string> kLatencyHeader = {"hop", "count", "p50 (us)", "p9
 
 std::string to_json(const FlightReport& r, const std::vector<std::string>& plots) {
   const EstimatorReport& e = r.estimator;
-  return "{\"file\": " + quoted(r.file) + ",\n  \"messages\": " + num(r.messages) +
-         ", \"undecodable\": " + num(r.undecodable) + ",\n  \"phases\": " + list(r.phases, phase_json) +
-         ",\n  \"overall\": " + phase_json(r.overall) + ",\n  \"estimator\": {\"samples\": " + num(e.samples) +
-         ", \"within_3sigma\": " + vec(e.within_3sigma) + ", \"within_3sigma_all\": " + num(e.within_3sigma_all) +
-         "},\n  \"topics\": " + list(r.topics, topic_json) + ",\n  \"latency_us\": " + list(r.latency, latency_json) +
-         ",\n  \"rotors\": " +
-         list(r.rotors,
-              [](const RotorReport& w) {
-                return "{\"rotor\": " + std::to_string(w.rotor) + ", \"min_rad_s\": " + num(w.min_rad_s) +
-                       ", \"max_rad_s\": " + num(w.max_rad_s) + "}";
-              }) +
-         ",\n  \"plots\": " + list(plots, quoted, ", ") + ",\n  \"warnings\": " + list(r.warnings, quoted) + "}\n";
+  JsonWriter w;
+  w.begin_object().key("file").string(r.file);
+  w.line_break("  ").key("messages").integer(r.messages).key("undecodable").integer(r.undecodable);
+  w.line_break("  ").key("phases");
+  list(w, r.phases, phase_json);
+  w.line_break("  ").key("overall");
+  phase_json(w, r.overall);
+  w.line_break("  ").key("estimator").begin_object().key("samples").integer(e.samples).key("within_3sigma");
+  vec(w, e.within_3sigma);
+  w.key("within_3sigma_all").number(e.within_3sigma_all, kNumber).end_object();
+  w.line_break("  ").key("topics");
+  list(w, r.topics, topic_json);
+  w.line_break("  ").key("latency_us");
+  list(w, r.latency, latency_json);
+  w.line_break("  ").key("rotors");
+  list(w, r.rotors, [](JsonWriter& o, const RotorReport& rotor) {
+    o.begin_object().key("rotor").integer(rotor.rotor).key("min_rad_s").number(rotor.min_rad_s, kNumber);
+    o.key("max_rad_s").number(rotor.max_rad_s, kNumber).end_object();
+  });
+  w.line_break("  ").key("plots").strings(plots);
+  w.line_break("  ").key("warnings");
+  list(w, r.warnings, [](JsonWriter& o, const std::string& warning) { o.string(warning); });
+  w.end_object();
+  return w.text() + "\n";
 }
 
 std::string to_html(const FlightReport& r, const std::vector<std::string>& plots) {

@@ -7,22 +7,12 @@
 #include <string>
 #include <vector>
 
+#include "mavstack/common/error_stats.hpp"
 #include "mavstack/report/recording.hpp"
 
 namespace mavstack::report {
-/// RMS and maximum of an error vector over a set of samples, in 3-D and per axis (m).
-struct ErrorStats {
-  std::uint64_t samples{0};
-  Eigen::Vector3d sum_sq{Eigen::Vector3d::Zero()};
-  double max_m{0.0};
-  Eigen::Vector3d max_axis_m{Eigen::Vector3d::Zero()};
-  std::uint64_t first_ns{0}, last_ns{0};
-
-  void add(std::uint64_t stamp_ns, const Eigen::Vector3d& error);
-  double rms_m() const;  // sqrt(mean |e|^2)
-  Eigen::Vector3d rms_axis_m() const;
-  double duration_s() const;  // last - first sample stamp, as `mav fly` reports it
-};
+/// The error statistics `mav fly` prints too (one implementation, components/common).
+using ErrorStats = mavstack::ErrorStats;
 
 struct PhaseReport {
   std::string name;
