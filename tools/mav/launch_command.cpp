@@ -1,43 +1,26 @@
 #include "launch_command.hpp"
 
-#include "cli_args.hpp"
-#include "spawn_self.hpp"
-
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <chrono>
 #include <cstdio>
-#include <map>
-#include <mutex>
-#include <set>
-#include <thread>
 
-#include "mavstack/common/clock.hpp"
+#include "mavstack/common/log.hpp"
 #include "mavstack/config/config_node.hpp"
 #include "mavstack/dds/endpoint.hpp"
 #include "mavstack/msg/status.h"
 #include "mavstack/runtime/deployment.hpp"
+#include "mavstack/runtime/supervisor.hpp"
+#include "cli_args.hpp"
+#include "spawn_self.hpp"
 
 namespace mavstack::tools {
 namespace {
-constexpr int kExitConfig = 2;
-
-struct Child {
-  const runtime::DeployedProcess* process;
-  pid_t pid{-1};
-  int restarts{0};
-  bool done{false};
-};
-
 std::string components_of(const runtime::ProcessSpec& spec) {
   std::string s;
   for (const auto& c : spec.components) s += (s.empty() ? "" : ", ") + c.name + " (" + c.type + ")";
   return s;
 }
 
-pid_t spawn_process(const runtime::DeployedProcess& p, int domain, int observers) {
+// `mav run` of the process file with the deployment's domain, scheduling and overrides.
+std::vector<std::string> run_arguments(const runtime::DeployedProcess& p, int domain, int observers) {
   std::vector<std::string> argv{"mav", "run", p.file, "--domain", std::to_string(domain)};
   if (observers > 0) {
     argv.push_back("--observers");
@@ -57,158 +40,99 @@ pid_t spawn_process(const runtime::DeployedProcess& p, int domain, int observers
       argv.push_back(o);
     }
   }
-  return spawn_self(argv, true);
+  return argv;
 }
 
-std::string exit_text(int status) {
-  if (WIFEXITED(status)) return "exited with status " + std::to_string(WEXITSTATUS(status));
-  if (WIFSIGNALED(status)) return std::string("was killed by signal ") + std::to_string(WTERMSIG(status));
-  return "ended";
+int usage() {
+  std::fprintf(stderr, "usage: mav launch DEPLOY.yaml [--host NAME] [--domain N] [--observers N] "
+                       "[--set COMPONENT.KEY=VALUE ...]\n");
+  return kExitUsage;
 }
 }  // namespace
 
-int run_launch(const std::vector<std::string>& in, const std::atomic<bool>& stop) {
-  std::vector<std::string> args = in;
+int run_launch(const std::vector<std::string>& args, const std::atomic<bool>& stop) {
   std::string host, domain_text, observers_text;
+  std::vector<std::string> set_texts;
+  std::vector<std::string> files;
+  try {
+    files = ArgParser()
+                .value("--host", &host)
+                .value("--domain", &domain_text)
+                .value("--observers", &observers_text)
+                .values("--set", &set_texts)
+                .parse(args);
+  } catch (const UsageError&) {
+    return usage();
+  }
   std::vector<runtime::ConfigOverride> overrides;
-  for (std::size_t i = 0; i + 1 < args.size();) {
-    if (args[i] == "--host" || args[i] == "--domain" || args[i] == "--set" || args[i] == "--observers") {
-      if (args[i] == "--set") {
-        try {
-          overrides.push_back(runtime::parse_override(args[i + 1]));
-        } catch (const std::invalid_argument& e) {
-          std::fprintf(stderr, "mav launch: %s\n", e.what());
-          return kExitConfig;
-        }
-      } else {
-        (args[i] == "--host" ? host : args[i] == "--domain" ? domain_text : observers_text) = args[i + 1];
-      }
-      args.erase(args.begin() + static_cast<long>(i), args.begin() + static_cast<long>(i) + 2);
-    } else {
-      ++i;
-    }
-  }
-  if (args.size() != 1) {
-    std::fprintf(stderr, "usage: mav launch DEPLOY.yaml [--host NAME] [--domain N] [--observers N] "
-                         "[--set COMPONENT.KEY=VALUE ...]\n");
-    return kExitConfig;
-  }
   int observers = 0;
   try {
+    for (const std::string& t : set_texts) overrides.push_back(runtime::parse_override(t));
+    if (files.size() != 1) return usage();
     if (!observers_text.empty()) observers = parse_int_in("--observers", observers_text, 0, 16);
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "mav launch: %s\n", e.what());
-    return kExitConfig;
+    return kExitUsage;
   }
   runtime::Deployment deployment;
   try {
-    deployment = runtime::load_deployment_file(args[0], runtime::builtin_registry(), overrides);
+    deployment = runtime::load_deployment_file(files[0], runtime::builtin_registry(), overrides);
     std::vector<const runtime::ProcessSpec*> specs;
     for (const auto& p : deployment.processes) specs.push_back(&p.spec);
     runtime::check_overrides_applied(overrides, specs);
   } catch (const config::ConfigError& e) {
     std::fprintf(stderr, "%s\n", e.what());
-    return kExitConfig;
+    return kExitUsage;
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "mav launch: %s\n", e.what());
-    return kExitConfig;
+    return kExitUsage;
   }
   int domain = deployment.domain_id >= 0 ? deployment.domain_id : dds::default_domain_id();
-  if (!domain_text.empty()) domain = std::stoi(domain_text);
+  try {
+    if (!domain_text.empty()) domain = parse_domain(domain_text);
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "mav launch: %s\n", e.what());
+    return kExitUsage;
+  }
 
-  std::vector<Child> children;
+  std::vector<runtime::SupervisedProcess> processes;
   for (const auto& p : deployment.processes) {
-    if (host.empty() || p.host == host) children.push_back(Child{&p});
+    if (!host.empty() && p.host != host) continue;
+    runtime::SupervisedProcess s;
+    s.name = p.spec.name;
+    s.label = "process '" + p.spec.name + "' [" + components_of(p.spec) + "]";
+    s.executable = kSelfExe;
+    s.argv = run_arguments(p, domain, observers);
+    // Without the observer wait: the vehicle needs the component back now, the recorder can miss a sample.
+    s.restart_argv = run_arguments(p, domain, 0);
+    s.restart = p.restart;
+    s.max_restarts = p.max_restarts;
+    s.start = p.start;
+    processes.push_back(std::move(s));
   }
-  if (children.empty()) {
+  if (processes.empty()) {
     std::fprintf(stderr, "mav launch: no process of %s runs on host '%s'\n", deployment.file.c_str(), host.c_str());
-    return kExitConfig;
+    return kExitUsage;
   }
 
+  runtime::SupervisorOptions options;
+  options.discovery_timeout_s = deployment.discovery_timeout_s;
+  const std::size_t count = processes.size();
+  runtime::Supervisor supervisor(std::move(processes), options, [](log::Level level, const std::string& text) {
+    std::fprintf(stderr, "[%s] [launch] %s\n", log::level_name(level), text.c_str());
+  });
   // The launcher's own participant: it sees each process's first heartbeat before starting the late ones.
   dds::ParticipantOptions o;
   o.domain_id = domain;
   o.name = "launcher_" + deployment.name;
   dds::Participant participant(o);
-  std::mutex m;
-  std::set<std::string> reported;
   dds::Reader<msg::ComponentStatus> status(participant, "status", [&](const msg::ComponentStatus& s, const dds::SampleInfo&) {
-    std::lock_guard<std::mutex> lock(m);
-    reported.insert(s.process_name().to_string());
+    supervisor.reported(s.process_name().to_string());
   });
 
-  std::fprintf(stderr, "[info] [launch] %s: %zu process(es) on domain %d\n", deployment.name.c_str(), children.size(), domain);
-  for (Child& c : children) {
-    if (c.process->start == runtime::StartOrder::kImmediately) c.pid = spawn_process(*c.process, domain, observers);
-  }
-  const std::uint64_t discovery_deadline =
-      clock::now_ns() + static_cast<std::uint64_t>(deployment.discovery_timeout_s * 1e9);
-  bool late_started = false;
-  int exit_code = 0;
-  std::string failure;
-  bool stopping = false;
-
-  const auto stop_all = [&](int sig) {
-    for (Child& c : children) {
-      if (c.pid > 0 && !c.done) kill(c.pid, sig);
-    }
-  };
-
-  while (true) {
-    if (stop.load() && !stopping) {
-      stopping = true;
-      std::fprintf(stderr, "[info] [launch] stopping\n");
-      stop_all(SIGTERM);
-    }
-    if (!late_started && !stopping) {
-      bool all = true;
-      {
-        std::lock_guard<std::mutex> lock(m);
-        for (const Child& c : children) {
-          if (c.process->start == runtime::StartOrder::kImmediately && !c.done && reported.count(c.process->spec.name) == 0) all = false;
-        }
-      }
-      if (all || clock::now_ns() > discovery_deadline) {
-        if (!all) std::fprintf(stderr, "[warn] [launch] not every process reported within %.0f s; starting the rest\n",
-                               deployment.discovery_timeout_s);
-        for (Child& c : children) {
-          if (c.process->start == runtime::StartOrder::kAfterDiscovery) c.pid = spawn_process(*c.process, domain, observers);
-        }
-        late_started = true;
-      }
-    }
-    int status_code = 0;
-    const pid_t pid = waitpid(-1, &status_code, WNOHANG);
-    if (pid > 0) {
-      for (Child& c : children) {
-        if (c.pid != pid) continue;
-        const bool clean = WIFEXITED(status_code) && WEXITSTATUS(status_code) == 0;
-        const std::string what = "process '" + c.process->spec.name + "' [" + components_of(c.process->spec) + "] " +
-                                 exit_text(status_code);
-        if (clean || stopping) {
-          c.done = true;
-          std::fprintf(stderr, "[info] [launch] %s\n", what.c_str());
-        } else if (c.process->restart == runtime::RestartPolicy::kOnFailure && c.restarts < c.process->max_restarts) {
-          ++c.restarts;
-          std::fprintf(stderr, "[warn] [launch] %s; restart %d of %d\n", what.c_str(), c.restarts, c.process->max_restarts);
-          // Without the observer wait: the vehicle needs the component back now, the recorder can miss a sample.
-          c.pid = spawn_process(*c.process, domain, 0);
-        } else {
-          c.done = true;
-          failure = what;
-          exit_code = 1;
-          std::fprintf(stderr, "[error] [launch] %s; stopping the deployment\n", what.c_str());
-          stopping = true;
-          stop_all(SIGTERM);
-        }
-      }
-    }
-    bool all_done = true;
-    for (const Child& c : children) all_done = all_done && (c.done || c.pid < 0);
-    if (all_done && (late_started || stopping)) break;
-    if (pid <= 0) std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  if (exit_code != 0) std::fprintf(stderr, "mav launch: %s\n", failure.c_str());
-  return exit_code;
+  std::fprintf(stderr, "[info] [launch] %s: %zu process(es) on domain %d\n", deployment.name.c_str(), count, domain);
+  const runtime::SupervisorResult result = supervisor.run(stop);
+  if (result.exit_code != 0) std::fprintf(stderr, "mav launch: %s\n", result.failure.c_str());
+  return result.exit_code;
 }
 }  // namespace mavstack::tools
