@@ -1,9 +1,9 @@
 # Vehicle parameter estimation (issue 8, Sec. III-D): k = [k_wx k_wy k_wz k_T] of Eq. 18.
 add_library(mavstack_sysid src/thrust_estimator.cpp src/rate_axis_ekf.cpp src/sysid_estimator.cpp
-                           src/sysid_config.cpp)
+                           src/sysid_config.cpp src/identification.cpp)
 add_library(mavstack::sysid ALIAS mavstack_sysid)
 target_include_directories(mavstack_sysid PUBLIC include)
-target_link_libraries(mavstack_sysid PUBLIC Eigen3::Eigen PRIVATE mavstack::config mavstack::vehicle)
+target_link_libraries(mavstack_sysid PUBLIC Eigen3::Eigen mavstack::allocation PRIVATE mavstack::config mavstack::vehicle)
 
 # Test/tool-only excitation flight on the plant core (not part of the estimator, not for vehicles).
 add_library(mavstack_sysid_excitation src/excitation.cpp)
@@ -48,4 +48,19 @@ if(MAVSTACK_BUILD_TESTS)
   add_executable(sysid_conversions_test test/sysid_conversions_test.cpp)
   target_link_libraries(sysid_conversions_test PRIVATE mavstack_sysid_conversions GTest::gtest_main)
   gtest_discover_tests(sysid_conversions_test)
+endif()
+
+# Offline identification on a recording (`mav sysid FILE.mcap`, `mav report --vehicle`): MCAP and CDR in,
+# OfflineIdentification out; no DDS entities.
+add_library(mavstack_sysid_recording recording/recording_identification.cpp)
+add_library(mavstack::sysid_recording ALIAS mavstack_sysid_recording)
+target_include_directories(mavstack_sysid_recording PUBLIC recording)
+target_link_libraries(mavstack_sysid_recording
+  PUBLIC mavstack::sysid PRIVATE mavstack_sysid_conversions mavstack::mcap mavstack::idl mavstack::common)
+if(MAVSTACK_BUILD_TESTS)
+  add_executable(sysid_recording_test test/recording_identification_test.cpp)
+  target_link_libraries(sysid_recording_test
+    PRIVATE mavstack::sysid_recording mavstack::mcap mavstack::idl mavstack::allocation GTest::gtest_main)
+  target_compile_definitions(sysid_recording_test PRIVATE MAVSTACK_SOURCE_DIR="${MAVSTACK_SOURCE_DIR}")
+  gtest_discover_tests(sysid_recording_test)
 endif()

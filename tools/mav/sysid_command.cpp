@@ -9,25 +9,22 @@
 
 #include "mavstack/allocation/allocation_setup.hpp"
 #include "mavstack/allocation/geometry_registry.hpp"
-#include "mavstack/common/eigen_arrays.hpp"
 #include "mavstack/msg/sensors.h"
-#include "mavstack/msg/status.h"
 #include "mavstack/msg/type_table.hpp"
-#include "mavstack/recorder/mcap_reader.hpp"
 #include "mavstack/recorder/mcap_writer.hpp"
-#include "plant_conversions.hpp"
-#include "sysid_conversions.hpp"
 #include "mavstack/sim/sim_config.hpp"
 #include "mavstack/sysid/excitation.hpp"
+#include "mavstack/sysid/identification.hpp"
 #include "mavstack/sysid/sysid_config.hpp"
 #include "mavstack/sysid/sysid_estimator.hpp"
 #include "mavstack/vehicle/vehicle_description.hpp"
+#include "cli_args.hpp"
+#include "plant_conversions.hpp"
+#include "recording_identification.hpp"
 
 namespace mavstack::tools {
 namespace {
 
-constexpr int kExitUsage = 2;
-constexpr double kSigmaPerUnit = 0.28867513459481287;  // 1 / sqrt(12), Eq. 19
 const char* const kNames[4] = {"k_wx", "k_wy", "k_wz", "k_T"};
 
 int usage(const std::string& problem) {
@@ -52,16 +49,6 @@ int usage(const std::string& problem) {
   return kExitUsage;
 }
 
-bool take(std::vector<std::string>* args, const std::string& name, std::string* value) {
-  for (std::size_t i = 0; i + 1 < args->size(); ++i) {
-    if ((*args)[i] == name) {
-      *value = (*args)[i + 1];
-      args->erase(args->begin() + static_cast<long>(i), args->begin() + static_cast<long>(i) + 2);
-      return true;
-    }
-  }
-  return false;
-}
 void print_truth(std::FILE* out, const sysid::SysidResult& result, const sysid::SysidEstimator& estimator,
                  const Eigen::Vector4d& truth) {
   for (int i = 0; i < 4; ++i) {
@@ -106,54 +93,26 @@ bool all_estimated(const sysid::SysidResult& result, std::FILE* out) {
 }  // namespace
 
 int identify_recording(const std::string& file, const RecordingOptions& o, std::FILE* out_text) {
-  const std::string& vehicle_file = o.vehicle_file;
-  const std::string& output = o.output;
-  std::uint64_t from_ns = 0, to_ns = UINT64_MAX;
+  sysid::TimeWindow window;
   if (!o.phase.empty()) {
-    bool found = false;
-    msg::FlightPhase phase;
-    recorder::read_mcap(file, [&](const recorder::McapMessage& m) {
-      if (m.topic == "mavstack/flight_phase" &&
-          msg::deserialize_cdr(msg::type_entry<msg::FlightPhase>(), m.data.data(), m.data.size(), &phase) &&
-          phase.name().to_string() == o.phase) {
-        from_ns = phase.start_ns();
-        to_ns = phase.end_ns();
-        found = true;
-      }
-    });
-    if (!found) return usage(file + " has no flight phase named '" + o.phase + "'");
-    std::fprintf(out_text, "phase '%s': %.3f .. %.3f s\n", o.phase.c_str(), static_cast<double>(from_ns) * 1e-9,
-                static_cast<double>(to_ns) * 1e-9);
+    const std::optional<sysid::TimeWindow> phase = sysid::find_flight_phase(file, o.phase);
+    if (!phase) return usage(file + " has no flight phase named '" + o.phase + "'");
+    window = *phase;
+    std::fprintf(out_text, "phase '%s': %.3f .. %.3f s\n", o.phase.c_str(), static_cast<double>(window.from_ns) * 1e-9,
+                static_cast<double>(window.to_ns) * 1e-9);
   }
   allocation::GeometryRegistry registry;
   allocation::register_builtin_geometries(registry);
-  const allocation::AllocationSetup setup = allocation::load_allocation_file(vehicle_file, &registry);
-  sysid::SysidEstimator estimator(setup.geometry->allocation_matrix(),
-                                  setup.vehicle.rotor_speed_unit_rad_s * kSigmaPerUnit, sysid::SysidOptions{});
-  sysid::SamplePairer pairer(1000000);
-  msg::ImuSample imu;
-  msg::RotorSpeeds speeds;
-  std::uint64_t n_imu = 0, n_speeds = 0, bad = 0;
-  const std::uint64_t total = recorder::read_mcap(file, [&](const recorder::McapMessage& m) {
-    if (m.topic == "mavstack/imu") {
-      if (!msg::deserialize_cdr(msg::type_entry<msg::ImuSample>(), m.data.data(), m.data.size(), &imu)) return void(++bad);
-      if (imu.header().stamp_ns() < from_ns || imu.header().stamp_ns() >= to_ns) return;
-      ++n_imu;
-      if (auto s = pairer.add_imu(imu.header().stamp_ns(), to_eigen(imu.gyro_B()), to_eigen(imu.accel_B()))) estimator.add(*s);
-    } else if (m.topic == "mavstack/rotor_speeds") {
-      if (!msg::deserialize_cdr(msg::type_entry<msg::RotorSpeeds>(), m.data.data(), m.data.size(), &speeds)) return void(++bad);
-      if (speeds.header().stamp_ns() < from_ns || speeds.header().stamp_ns() >= to_ns) return;
-      ++n_speeds;
-      if (auto v = sysid::to_core(speeds)) pairer.add_rotor_speeds(speeds.header().stamp_ns(), *v);
-    }
-  });
+  const allocation::AllocationSetup setup = allocation::load_allocation_file(o.vehicle_file, &registry);
+  const sysid::RecordingIdentification r = sysid::identify_recording(file, setup, window);
   std::fprintf(out_text, "%s: %llu messages, %llu imu, %llu rotor_speeds, %llu undecodable\n", file.c_str(),
-              static_cast<unsigned long long>(total), static_cast<unsigned long long>(n_imu),
-              static_cast<unsigned long long>(n_speeds), static_cast<unsigned long long>(bad));
-  if (n_imu == 0 || n_speeds == 0) {
+              static_cast<unsigned long long>(r.messages), static_cast<unsigned long long>(r.imu),
+              static_cast<unsigned long long>(r.rotor_speeds), static_cast<unsigned long long>(r.undecodable));
+  if (r.imu == 0 || r.rotor_speeds == 0) {
     std::fprintf(stderr, "mav sysid: %s has no imu or no rotor_speeds samples\n", file.c_str());
     return 1;
   }
+  const sysid::SysidEstimator& estimator = r.identification.estimator();
   const sysid::SysidResult result = estimator.result();
   std::fputs(sysid::format_result(result).c_str(), out_text);
   Eigen::Vector4d truth = Eigen::Vector4d::Constant(std::numeric_limits<double>::quiet_NaN());
@@ -162,46 +121,66 @@ int identify_recording(const std::string& file, const RecordingOptions& o, std::
     print_truth(out_text, result, estimator, truth);
   }
   if (!o.csv.empty() && !write_trace_csv(o.csv, estimator, truth)) return usage("cannot write " + o.csv);
-  if (!output.empty()) {
+  if (!o.output.empty()) {
     if (!all_estimated(result, out_text)) return 1;
-    std::ofstream out(output);
+    std::ofstream out(o.output);
     out << sysid::lumped_vehicle_yaml(setup.vehicle, result, "mav sysid " + file);
-    if (!out) return usage("cannot write " + output);
-    std::fprintf(out_text, "identified vehicle written to %s\n", output.c_str());
+    if (!out) return usage("cannot write " + o.output);
+    std::fprintf(out_text, "identified vehicle written to %s\n", o.output.c_str());
   }
   return 0;
 }
 
-int run_sysid(const std::vector<std::string>& arguments) {
-  std::vector<std::string> args = arguments;
+int run_sysid(const std::vector<std::string>& args) {
   std::string vehicle_file, scenario_file = std::string(MAVSTACK_SOURCE_DIR) + "/deploy/scenarios/excitation.yaml";
-  std::string seconds, seed, csv, output;
-  const bool simulate = take(&args, "--simulate", &vehicle_file);
-  take(&args, "--scenario", &scenario_file);
-  take(&args, "--seconds", &seconds);
-  take(&args, "--seed", &seed);
-  take(&args, "--csv", &csv);
-  take(&args, "--output", &output);
-  std::string record_samples;
-  take(&args, "--record-samples", &record_samples);
+  std::string seconds, seed, csv, output, record_samples;
+  bool simulate = false;
+  RecordingOptions o;
+  std::vector<std::string> recording_only;  // options of the recording form, given
+  const auto recording_option = [&](const std::string& name, std::string* value) {
+    return [&recording_only, name, value](const std::vector<std::string>& v) {
+      *value = v[0];
+      recording_only.push_back(name);
+    };
+  };
+  std::vector<std::string> positional;
+  try {
+    positional = ArgParser()
+                     .option("--simulate", 1,
+                             [&](const std::vector<std::string>& v) {
+                               vehicle_file = v[0];
+                               simulate = true;
+                             })
+                     .value("--scenario", &scenario_file)
+                     .value("--seconds", &seconds)
+                     .value("--seed", &seed)
+                     .value("--csv", &csv)
+                     .value("--output", &output)
+                     .value("--record-samples", &record_samples)
+                     .option("--vehicle", 1, recording_option("--vehicle", &o.vehicle_file))
+                     .option("--phase", 1, recording_option("--phase", &o.phase))
+                     .option("--truth", 1, recording_option("--truth", &o.truth_file))
+                     .parse(args);
+  } catch (const UsageError& e) {
+    return usage(e.what());
+  }
   if (!simulate) {
-    RecordingOptions o;
     o.output = output;
     o.csv = csv;
-    take(&args, "--vehicle", &o.vehicle_file);
-    take(&args, "--phase", &o.phase);
-    take(&args, "--truth", &o.truth_file);
-    if (args.size() != 1 || o.vehicle_file.empty()) return usage("expected --simulate VEHICLE.yaml, or FILE.mcap --vehicle VEHICLE.yaml");
-    return identify_recording(args[0], o, stdout);
+    if (positional.size() != 1 || o.vehicle_file.empty()) {
+      return usage("expected --simulate VEHICLE.yaml, or FILE.mcap --vehicle VEHICLE.yaml");
+    }
+    return identify_recording(positional[0], o, stdout);
   }
-  if (!args.empty()) return usage("unexpected argument '" + args[0] + "'");
+  if (!positional.empty()) return usage("unexpected argument '" + positional[0] + "'");
+  if (!recording_only.empty()) return usage("unexpected argument '" + recording_only[0] + "'");
 
   sysid::ExcitationScenario scenario = sysid::load_excitation_file(scenario_file);
   scenario.vehicle_file = vehicle_file;
   if (!seconds.empty()) {
-    char* end = nullptr;
-    scenario.duration_s = std::strtod(seconds.c_str(), &end);
-    if (*end != '\0' || !(scenario.duration_s > 0.0)) return usage("--seconds: expected a number > 0");
+    const std::optional<double> s = parse_number(seconds);
+    if (!s || !(*s > 0.0)) return usage("--seconds: expected a number > 0");
+    scenario.duration_s = *s;
   }
   sim::SimConfig config = scenario.sim_file.empty() ? sim::SimConfig{} : sim::load_sim_file(scenario.sim_file);
   if (!seed.empty()) {
@@ -215,9 +194,7 @@ int run_sysid(const std::vector<std::string>& arguments) {
   if (setup.vehicle.lumped_k) return usage(vehicle_file + ": --simulate needs the physical form (mass, inertia, k_n)");
   const Eigen::Vector4d truth = vehicle::lumped_parameters(setup.vehicle);
 
-  sysid::SysidEstimator estimator(setup.geometry->allocation_matrix(),
-                                  setup.vehicle.rotor_speed_unit_rad_s * kSigmaPerUnit, sysid::SysidOptions{});
-  sysid::SamplePairer pairer(1000000);
+  sysid::OfflineIdentification identification(setup);
   // Optionally the same samples as a recording, in the stack's message types (the offline path's input).
   std::unique_ptr<recorder::McapWriter> writer;
   std::uint16_t imu_channel = 0, speeds_channel = 0;
@@ -235,14 +212,14 @@ int run_sysid(const std::vector<std::string>& arguments) {
       sysid::fly_excitation(sysid::plant_model(setup.vehicle, *setup.geometry), config, scenario,
                             [&](const sim::StepOutputs& out) {
                               for (const auto& m : out.rotor_speeds) {
-                                pairer.add_rotor_speeds(m.stamp_ns, m.speed_rad_s);
+                                identification.add_rotor_speeds(m.stamp_ns, m.speed_rad_s);
                                 if (writer) {
                                   const msg::RotorSpeeds rs = sim::to_msg(m, setup.vehicle.rotor_speed_unit_rad_s);
                                   record(speeds_channel, m.stamp_ns, msg::serialize_cdr(msg::type_entry<msg::RotorSpeeds>(), &rs));
                                 }
                               }
                               for (const auto& imu : out.imu) {
-                                if (auto s = pairer.add_imu(imu.stamp_ns, imu.w_B, imu.f_B)) estimator.add(*s);
+                                identification.add_imu(imu.stamp_ns, imu.w_B, imu.f_B);
                                 if (writer) {
                                   const msg::ImuSample is = sim::to_msg(imu);
                                   record(imu_channel, imu.stamp_ns, msg::serialize_cdr(msg::type_entry<msg::ImuSample>(), &is));
@@ -250,6 +227,7 @@ int run_sysid(const std::vector<std::string>& arguments) {
                               }
                             });
   if (writer) writer->close();
+  const sysid::SysidEstimator& estimator = identification.estimator();
   const sysid::SysidResult result = estimator.result();
   std::printf("excitation: %.1f s, max |w| [%.2f %.2f %.2f] rad/s, max position error %.2f m, rotors %.0f..%.0f rad/s\n",
               scenario.duration_s, stats.max_rate_B.x(), stats.max_rate_B.y(), stats.max_rate_B.z(),

@@ -10,6 +10,7 @@
 #include "mavstack/config/config_node.hpp"
 #include "mavstack/dds/endpoint.hpp"
 #include "mavstack/msg/sensors.h"
+#include "mavstack/sysid/identification.hpp"
 #include "mavstack/sysid/sysid_config.hpp"
 #include "sysid_conversions.hpp"
 
@@ -32,15 +33,12 @@ SysidNodeConfig load_sysid_node_config(const config::ConfigNode& node) {
 }
 
 namespace {
-constexpr double kSigmaPerUnit = 0.28867513459481287;  // 1 / sqrt(12), Eq. 19
-
 class SysidNode : public runtime::Component {
  public:
   SysidNode(const runtime::ComponentContext& ctx, const SysidNodeConfig& config)
       : name_(ctx.instance_name),
         config_(config),
-        core_(config.setup.geometry->allocation_matrix(), config.setup.vehicle.rotor_speed_unit_rad_s * kSigmaPerUnit,
-              config.options),
+        core_(make_sysid_estimator(config.setup, config.options)),
         pairer_(static_cast<std::uint64_t>(config.max_pair_age_s * 1e9)),
         speeds_reader_(ctx.participant, "rotor_speeds",
                        [this](const msg::RotorSpeeds& m, const dds::SampleInfo&) { on_speeds(m); }),

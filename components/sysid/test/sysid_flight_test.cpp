@@ -15,6 +15,7 @@
 #include "mavstack/rate_control/rate_controller.hpp"
 #include "mavstack/sim/plant.hpp"
 #include "mavstack/sysid/excitation.hpp"
+#include "mavstack/sysid/identification.hpp"
 #include "mavstack/sysid/sysid_config.hpp"
 #include "mavstack/sysid/sysid_estimator.hpp"
 #include "mavstack/trajectory/trajectory_request_config.hpp"
@@ -23,7 +24,6 @@
 namespace mavstack::sysid {
 namespace {
 
-constexpr double kSigmaPerUnit = 0.28867513459481287;  // 1 / sqrt(12), Eq. 19
 constexpr double kMaxFlight_s = 30.0;                   // issue 8: at most 30 s of flight
 constexpr double kTolerance = 0.03;                     // issue 8: every k within 3 %
 const char* const kNames[4] = {"k_wx", "k_wy", "k_wz", "k_T"};
@@ -56,15 +56,12 @@ const Identified& identified() {
     config.imu.gyro_initial_bias = kGyroBias;
     config.imu.accel_initial_bias = kAccelBias;
     const sim::PlantModel model = plant_model(r->setup.vehicle, *r->setup.geometry);
-    SysidEstimator estimator(r->setup.geometry->allocation_matrix(),
-                             r->setup.vehicle.rotor_speed_unit_rad_s * kSigmaPerUnit, SysidOptions{});
-    SamplePairer pairer(1000000);
+    OfflineIdentification identification(r->setup);
     r->stats = fly_excitation(model, config, scenario, [&](const sim::StepOutputs& out) {
-      for (const sim::RotorSpeedMeasurement& m : out.rotor_speeds) pairer.add_rotor_speeds(m.stamp_ns, m.speed_rad_s);
-      for (const sim::ImuSample& imu : out.imu) {
-        if (auto s = pairer.add_imu(imu.stamp_ns, imu.w_B, imu.f_B)) estimator.add(*s);
-      }
+      for (const sim::RotorSpeedMeasurement& m : out.rotor_speeds) identification.add_rotor_speeds(m.stamp_ns, m.speed_rad_s);
+      for (const sim::ImuSample& imu : out.imu) identification.add_imu(imu.stamp_ns, imu.w_B, imu.f_B);
     });
+    const SysidEstimator& estimator = identification.estimator();
     r->result = estimator.result();
     r->trace = estimator.trace();
     r->ratio_of_means = estimator.thrust_ratio_of_means();
