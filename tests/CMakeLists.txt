@@ -15,6 +15,7 @@ target_link_libraries(latency_histogram_test PRIVATE mavstack::common GTest::gte
 gtest_discover_tests(latency_histogram_test)
 
 # Config errors: `mav` names file, line, column, key path and reason, exits 2, starts nothing.
+set(plant_process_file ${MAVSTACK_SOURCE_DIR}/deploy/processes/stack/plant.yaml)
 set(bad ${CMAKE_CURRENT_SOURCE_DIR}/config/bad)
 set(expect ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh)
 set(mav $<TARGET_FILE:mav>)
@@ -64,6 +65,32 @@ endforeach()
 add_test(NAME mav_demo_two_processes COMMAND ${mav} demo --domain 71)
 set_tests_properties(mav_demo_two_processes PROPERTIES TIMEOUT 90
   PASS_REGULAR_EXPRESSION "total imu: [0-9.]+ Hz, [1-9][0-9]+ received")
+# Every --json output of mav is JSON (one writer, strings escaped): parsed back by Python's json module.
+if(Python3_FOUND)
+  set(json_parses ${Python3_EXECUTABLE} -c "import json, subprocess, sys; json.loads(subprocess.run(sys.argv[1:], check=True, capture_output=True, text=True).stdout)")
+  add_test(NAME cli.json_parses.topics COMMAND ${json_parses} ${mav} topics --json)
+  add_test(NAME cli.json_parses.alloc
+    COMMAND ${json_parses} ${mav} alloc ${MAVSTACK_SOURCE_DIR}/deploy/vehicles/firefly.yaml --accel 100 -200 30 --thrust 20 --failed 1,4 --json)
+  add_test(NAME cli.json_parses.traj COMMAND ${json_parses} ${mav} traj plan ${MAVSTACK_SOURCE_DIR}/deploy/trajectories/takeoff.yaml --json)
+endif()
+# One argument parser: bad usage and bad values exit 2 in every command, naming the option.
+function(cli_usage_test name expected)
+  add_test(NAME cli.usage.${name} COMMAND ${expect} 2 "${expected}" -- ${mav} ${ARGN})
+endfunction()
+cli_usage_test(fly_bad_domain "mav fly: --domain: expected 0..232, got 'x'"
+  fly ${CMAKE_CURRENT_SOURCE_DIR}/flight/short_lockstep.yaml --domain x)
+cli_usage_test(launch_bad_domain "mav launch: --domain: expected 0..232, got '300'"
+  launch ${MAVSTACK_SOURCE_DIR}/deploy/deployments/sim_multi_process.yaml --domain 300)
+cli_usage_test(run_bad_domain "mav run: --domain: expected 0..232, got '-1'" run ${plant_process_file} --domain -1)
+cli_usage_test(record_bad_count "mav record: --count: expected an integer >= 0, got '1.5'" record x.mcap --count 1.5)
+cli_usage_test(alloc_unknown_option "mav alloc: unknown option '--thrusts'"
+  alloc ${MAVSTACK_SOURCE_DIR}/deploy/vehicles/firefly.yaml --accel 0 0 0 --thrusts 9.81)
+cli_usage_test(alloc_missing_values "mav alloc: --accel needs 3 numbers"
+  alloc ${MAVSTACK_SOURCE_DIR}/deploy/vehicles/firefly.yaml --accel 0 0)
+cli_usage_test(sysid_missing_value "mav sysid: --csv needs a value" sysid x.mcap --vehicle v.yaml --csv)
+cli_usage_test(traj_usage "usage: mav traj plan REQUEST.yaml [--json]" traj plan)
+cli_usage_test(report_usage "usage: mav report FILE.mcap [--json] [--out DIR] [--vehicle VEHICLE.yaml]" report a.mcap --bogus)
+cli_usage_test(topics_usage "usage: mav <command> [args]" topics --jsn)
 add_test(NAME mav_topics_lists_every_topic COMMAND ${mav} topics)
 set_tests_properties(mav_topics_lists_every_topic PROPERTIES
   PASS_REGULAR_EXPRESSION "trajectory +mavstack/trajectory +mavstack::msg::Trajectory .*TRANSIENT_LOCAL")

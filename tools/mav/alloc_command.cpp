@@ -1,18 +1,19 @@
 #include "alloc_command.hpp"
 
+#include <climits>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <sstream>
+#include <optional>
 #include <stdexcept>
 
 #include "mavstack/allocation/allocation_setup.hpp"
+#include "mavstack/common/json_writer.hpp"
 #include "mavstack/config/config_node.hpp"
+#include "cli_args.hpp"
 
 namespace mavstack::tools {
 namespace {
 
-constexpr int kExitUsage = 2;
 const char* const kAxisNames[] = {"roll", "pitch", "yaw", "thrust"};
 const char* const kModifiedNames[] = {"yaw", "roll_pitch", "thrust"};
 
@@ -28,45 +29,49 @@ int usage(const std::string& problem) {
   return kExitUsage;
 }
 
-bool parse_number(const std::string& text, double* value) {
-  char* end = nullptr;
-  *value = std::strtod(text.c_str(), &end);
-  return !text.empty() && *end == '\0' && std::isfinite(*value);
-}
+constexpr const char* kNumber = "%.17g";  // round-trips every double
 
-bool parse_rotor_list(const std::string& text, std::vector<int>* rotors) {
-  std::stringstream in(text);
-  for (std::string item; std::getline(in, item, ',');) {
-    char* end = nullptr;
-    const long rotor = std::strtol(item.c_str(), &end, 10);
-    if (item.empty() || *end != '\0') return false;
-    rotors->push_back(static_cast<int>(rotor));
-  }
-  return !rotors->empty();
-}
-
-std::string json_numbers(const double* values, int count) {
-  std::string text = "[";
-  char buffer[32];
+// The names of the set bits, as a JSON array.
+void names(json::JsonWriter& w, unsigned bits, const char* const* names, int count) {
+  w.begin_array();
   for (int i = 0; i < count; ++i) {
-    std::snprintf(buffer, sizeof buffer, "%.17g", values[i]);
-    text += (i > 0 ? ", " : "") + std::string(buffer);
+    if ((bits & (1U << i)) != 0U) w.string(names[i]);
   }
-  return text + "]";
+  w.end_array();
 }
 
-std::string json_names(unsigned bits, const char* const* names, int count) {
-  std::string text = "[";
-  for (int i = 0; i < count; ++i) {
-    if ((bits & (1U << i)) != 0U) text += (text.size() > 1 ? ", \"" : "\"") + std::string(names[i]) + "\"";
-  }
-  return text + "]";
+std::string names_text(unsigned bits, const char* const* list, int count) {
+  json::JsonWriter w;
+  names(w, bits, list, count);
+  return w.text();
 }
 
-std::string json_range(double lo, double hi) {
-  if (std::isnan(lo)) return "null";
-  const double range[] = {lo, hi};
-  return json_numbers(range, 2);
+void print_json(const allocation::AllocationSetup& setup, const Eigen::Vector4d& u_i, const allocation::AllocationResult& r,
+                const allocation::AttainableAtHover& hover, int count) {
+  const auto n = static_cast<std::size_t>(count);
+  json::JsonWriter w;
+  w.begin_object().key("vehicle").string(setup.vehicle.name).key("geometry").string(setup.vehicle.geometry);
+  w.line_break(" ").key("requested").numbers(u_i.data(), 4, kNumber);
+  w.line_break(" ").key("rotor_speeds").numbers(r.rotor_speeds_rad_s.data(), n, kNumber);
+  w.line_break(" ").key("rotor_speeds_squared").numbers(r.rotor_speeds_squared.data(), n, kNumber);
+  w.line_break(" ").key("achieved").numbers(r.achieved.data(), 4, kNumber);
+  w.line_break(" ").key("saturated").boolean(r.saturated).key("used_null_space").boolean(r.used_null_space);
+  w.line_break(" ").key("modified");
+  names(w, r.modified, kModifiedNames, 3);
+  w.line_break(" ").key("attainable_axes");
+  names(w, r.attainable_axes, kAxisNames, 4);
+  w.line_break(" ").key("attainable_at_hover").begin_object();
+  for (int axis = 0; axis < 4; ++axis) {
+    w.key(kAxisNames[axis]);
+    if (std::isnan(hover.min(axis))) {
+      w.null();
+    } else {
+      const double range[] = {hover.min(axis), hover.max(axis)};
+      w.numbers(range, 2, kNumber);
+    }
+  }
+  w.end_object().end_object();
+  std::printf("%s\n", w.text().c_str());
 }
 
 }  // namespace
@@ -79,37 +84,47 @@ int run_alloc(const std::vector<std::string>& args) {
   bool json = false;
   bool have_failed = false;
   std::vector<int> failed;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (a == "--json") {
-      json = true;
-    } else if (a == "--accel") {
-      if (i + 3 >= args.size()) return usage("--accel needs 3 numbers");
-      for (int k = 0; k < 3; ++k) {
-        if (!parse_number(args[i + 1 + static_cast<std::size_t>(k)], &u_i[k])) {
-          return usage("--accel: expected a number, got '" + args[i + 1 + static_cast<std::size_t>(k)] + "'");
-        }
-      }
-      i += 3;
-      have_accel = true;
-    } else if (a == "--thrust") {
-      if (i + 1 >= args.size() || !parse_number(args[i + 1], &u_i[3])) return usage("--thrust needs a number");
-      ++i;
-      have_thrust = true;
-    } else if (a == "--failed") {
-      if (i + 1 >= args.size() || !parse_rotor_list(args[i + 1], &failed)) {
-        return usage("--failed needs rotor numbers like 1,4");
-      }
-      ++i;
-      have_failed = true;
-    } else if (!a.empty() && a[0] == '-') {
-      return usage("unknown option '" + a + "'");
-    } else if (file.empty()) {
-      file = a;
-    } else {
-      return usage("more than one vehicle file");
-    }
+  std::vector<std::string> files;
+  try {
+    files = ArgParser()
+                .flag("--json", &json)
+                .option(
+                    "--accel", 3,
+                    [&](const std::vector<std::string>& v) {
+                      for (int k = 0; k < 3; ++k) {
+                        const std::optional<double> x = parse_number(v[static_cast<std::size_t>(k)]);
+                        if (!x) throw UsageError("--accel: expected a number, got '" + v[static_cast<std::size_t>(k)] + "'");
+                        u_i[k] = *x;
+                      }
+                      have_accel = true;
+                    },
+                    "needs 3 numbers")
+                .option(
+                    "--thrust", 1,
+                    [&](const std::vector<std::string>& v) {
+                      const std::optional<double> x = parse_number(v[0]);
+                      if (!x) throw UsageError("--thrust needs a number");
+                      u_i[3] = *x;
+                      have_thrust = true;
+                    },
+                    "needs a number")
+                .option(
+                    "--failed", 1,
+                    [&](const std::vector<std::string>& v) {
+                      try {
+                        failed = parse_int_list("--failed", v[0], INT_MIN, INT_MAX);
+                      } catch (const std::invalid_argument&) {
+                        throw UsageError("--failed needs rotor numbers like 1,4");
+                      }
+                      have_failed = true;
+                    },
+                    "needs rotor numbers like 1,4")
+                .parse(args);
+  } catch (const UsageError& e) {
+    return usage(e.what());
   }
+  if (files.size() > 1) return usage("more than one vehicle file");
+  if (!files.empty()) file = files[0];
   if (file.empty() || !have_accel || !have_thrust) return usage("needs VEHICLE.yaml, --accel and --thrust");
 
   allocation::GeometryRegistry registry;
@@ -137,22 +152,7 @@ int run_alloc(const std::vector<std::string>& args) {
   const allocation::AttainableAtHover& hover = allocator.attainable();
 
   if (json) {
-    std::printf("{\"vehicle\": \"%s\", \"geometry\": \"%s\",\n", setup.vehicle.name.c_str(),
-                setup.vehicle.geometry.c_str());
-    std::printf(" \"requested\": %s,\n", json_numbers(u_i.data(), 4).c_str());
-    std::printf(" \"rotor_speeds\": %s,\n", json_numbers(r.rotor_speeds_rad_s.data(), count).c_str());
-    std::printf(" \"rotor_speeds_squared\": %s,\n", json_numbers(r.rotor_speeds_squared.data(), count).c_str());
-    std::printf(" \"achieved\": %s,\n", json_numbers(r.achieved.data(), 4).c_str());
-    std::printf(" \"saturated\": %s, \"used_null_space\": %s,\n", r.saturated ? "true" : "false",
-                r.used_null_space ? "true" : "false");
-    std::printf(" \"modified\": %s,\n", json_names(r.modified, kModifiedNames, 3).c_str());
-    std::printf(" \"attainable_axes\": %s,\n", json_names(r.attainable_axes, kAxisNames, 4).c_str());
-    std::printf(" \"attainable_at_hover\": {");
-    for (int axis = 0; axis < 4; ++axis) {
-      std::printf("%s\"%s\": %s", axis > 0 ? ", " : "", kAxisNames[axis],
-                  json_range(hover.min(axis), hover.max(axis)).c_str());
-    }
-    std::printf("}}\n");
+    print_json(setup, u_i, r, hover, count);
     return 0;
   }
   std::printf("%s (%s), %d rotors\n", setup.vehicle.name.c_str(), setup.vehicle.geometry.c_str(), count);
@@ -169,7 +169,7 @@ int run_alloc(const std::vector<std::string>& args) {
                 (r.attainable_axes & (1U << axis)) != 0U ? "" : "  NOT attainable");
   }
   std::printf("\nsaturated: %s (modified: %s)%s\n", r.saturated ? "yes" : "no",
-              json_names(r.modified, kModifiedNames, 3).c_str(),
+              names_text(r.modified, kModifiedNames, 3).c_str(),
               r.used_null_space ? ", null space used" : "");
   return 0;
 }

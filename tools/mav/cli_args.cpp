@@ -1,5 +1,6 @@
 #include "cli_args.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -31,6 +32,16 @@ std::vector<std::string> split_list(const std::string& text) {
     if (!item.empty()) items.push_back(item);
   }
   return items;
+}
+
+std::vector<int> parse_int_list(const std::string& option, const std::string& text, long lo, long hi) {
+  std::vector<int> values;
+  for (std::size_t start = 0; start <= text.size();) {
+    const std::size_t comma = std::min(text.find(',', start), text.size());
+    values.push_back(parse_int_in(option, text.substr(start, comma - start), lo, hi));
+    start = comma + 1;
+  }
+  return values;
 }
 
 ArgParser& ArgParser::option(const std::string& name, int count, Handler handler, const std::string& missing) {

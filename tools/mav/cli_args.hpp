@@ -32,6 +32,10 @@ int parse_domain(const std::string& text);
 /// The comma-separated items of `text`, empty ones dropped ("a,,b" -> a, b).
 std::vector<std::string> split_list(const std::string& text);
 
+/// Comma-separated integers in lo..hi ("0,1"), at least one. @throws std::invalid_argument as
+/// parse_int_in does for the first bad item (an empty one included).
+std::vector<int> parse_int_list(const std::string& option, const std::string& text, long lo, long hi);
+
 /// The options of one command. parse() walks the arguments in order: a declared option takes the next
 /// `count` arguments as its values, whatever they look like ("-1" included), and runs its handler; any
 /// other argument that starts with '-' (and is not "-" alone) is an unknown option; the rest are

@@ -14,6 +14,7 @@
 
 #include "mavstack/allocation/allocation_setup.hpp"
 #include "mavstack/allocation/geometry_registry.hpp"
+#include "mavstack/common/json_writer.hpp"
 #include "mavstack/common/log.hpp"
 #include "mavstack/config/config_node.hpp"
 #include "mavstack/dds/participant.hpp"
@@ -33,8 +34,12 @@
 #include "sysid_command.hpp"
 
 namespace {
+using mavstack::tools::ArgParser;
+using mavstack::tools::kExitUsage;
+using mavstack::tools::parse_domain;
 using mavstack::tools::parse_int_in;
-constexpr int kExitConfig = 2;
+using mavstack::tools::parse_int_list;
+using mavstack::tools::UsageError;
 std::atomic<bool> g_stop{false};
 
 void on_signal(int) { g_stop = true; }
@@ -74,97 +79,72 @@ int usage(std::FILE* out, int code) {
   return code;
 }
 
-std::string json_escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '"' || c == '\\') o += '\\';
-    o += c;
-  }
-  return o;
+// Positional arguments of a command that has only options: any is bad usage.
+void no_positional(const std::vector<std::string>& positional) {
+  if (!positional.empty()) throw UsageError("unexpected argument '" + positional[0] + "'");
 }
 
 int cmd_topics(const std::vector<std::string>& args) {
-  const bool json = !args.empty() && args[0] == "--json";
+  bool json = false;
+  no_positional(ArgParser().flag("--json", &json).parse(args));
   const auto& topics = mavstack::dds::TopicCatalog::builtin().topics();
-  if (json) std::printf("[\n");
-  for (std::size_t i = 0; i < topics.size(); ++i) {
-    const auto& t = topics[i];
-    const std::string qos = mavstack::dds::describe_topic_qos(t);
-    if (json) {
-      std::printf("  {\"topic\": \"%s\", \"dds_name\": \"%s\", \"type\": \"%s\", \"qos_profile\": \"%s\", "
-                  "\"qos\": \"%s\", \"rate_hz\": %g, \"from\": \"%s\", \"to\": \"%s\"}%s\n",
-                  t.key.c_str(), t.dds_name.c_str(), t.type.c_str(), t.qos_profile.c_str(), json_escape(qos).c_str(),
-                  t.rate_hz, json_escape(t.from).c_str(), json_escape(t.to).c_str(), i + 1 < topics.size() ? "," : "");
-    } else {
-      std::printf("%-22s %-32s %-36s %6g Hz  %-8s %s\n", t.key.c_str(), t.dds_name.c_str(), t.type.c_str(), t.rate_hz,
-                  t.qos_profile.c_str(), qos.c_str());
+  if (json) {
+    mavstack::json::JsonWriter w;
+    w.begin_array();
+    for (const auto& t : topics) {
+      w.line_break("  ").begin_object().key("topic").string(t.key).key("dds_name").string(t.dds_name);
+      w.key("type").string(t.type).key("qos_profile").string(t.qos_profile);
+      w.key("qos").string(mavstack::dds::describe_topic_qos(t)).key("rate_hz").number(t.rate_hz, "%g");
+      w.key("from").string(t.from).key("to").string(t.to).end_object();
     }
+    w.line_break().end_array();
+    std::printf("%s\n", w.text().c_str());
+    return 0;
   }
-  if (json) std::printf("]\n");
+  for (const auto& t : topics) {
+    std::printf("%-22s %-32s %-36s %6g Hz  %-8s %s\n", t.key.c_str(), t.dds_name.c_str(), t.type.c_str(), t.rate_hz,
+                t.qos_profile.c_str(), mavstack::dds::describe_topic_qos(t).c_str());
+  }
   return 0;
 }
 
-bool take_option(std::vector<std::string>* args, const std::string& name, std::string* value) {
-  for (std::size_t i = 0; i < args->size(); ++i) {
-    if ((*args)[i] == name && i + 1 < args->size()) {
-      *value = (*args)[i + 1];
-      args->erase(args->begin() + static_cast<long>(i), args->begin() + static_cast<long>(i) + 2);
-      return true;
-    }
-  }
-  return false;
-}
-
-bool take_domain(std::vector<std::string>* args, int* domain) {
-  std::string v;
-  if (!take_option(args, "--domain", &v)) return false;
-  *domain = parse_int_in("--domain", v, 0, 232);
-  return true;
-}
-
-int cmd_run(std::vector<std::string> args) {
+int cmd_run(const std::vector<std::string>& args) {
+  std::string domain_text, profile, priority_text, observers_text, cpus_text;
+  std::vector<std::string> set_texts;
+  const std::vector<std::string> files = ArgParser()
+                                             .value("--domain", &domain_text)
+                                             .value("--profile", &profile)
+                                             .value("--realtime-priority", &priority_text)
+                                             .value("--observers", &observers_text)
+                                             .value("--cpus", &cpus_text)
+                                             .values("--set", &set_texts)
+                                             .parse(args);
   int domain = -1;
-  take_domain(&args, &domain);
-  std::string profile;
-  take_option(&args, "--profile", &profile);
   int priority = -1;
   int observers = -1;
   std::vector<int> cpus;
+  std::vector<mavstack::runtime::ConfigOverride> overrides;
   try {
-    std::string text;
-    if (take_option(&args, "--realtime-priority", &text)) priority = parse_int_in("--realtime-priority", text, 0, 99);
-    if (take_option(&args, "--observers", &text)) observers = parse_int_in("--observers", text, 0, 16);
-    if (take_option(&args, "--cpus", &text)) {
-      for (std::size_t start = 0; start <= text.size();) {  // 0,1,...
-        const std::size_t comma = std::min(text.find(',', start), text.size());
-        cpus.push_back(parse_int_in("--cpus", text.substr(start, comma - start), 0, CPU_SETSIZE - 1));
-        start = comma + 1;
-      }
-    }
+    if (!domain_text.empty()) domain = parse_domain(domain_text);
+    if (!priority_text.empty()) priority = parse_int_in("--realtime-priority", priority_text, 0, 99);
+    if (!observers_text.empty()) observers = parse_int_in("--observers", observers_text, 0, 16);
+    if (!cpus_text.empty()) cpus = parse_int_list("--cpus", cpus_text, 0, CPU_SETSIZE - 1);
+    for (const std::string& t : set_texts) overrides.push_back(mavstack::runtime::parse_override(t));
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "mav run: %s\n", e.what());
-    return kExitConfig;
+    return kExitUsage;
   }
-  std::vector<mavstack::runtime::ConfigOverride> overrides;
-  for (std::string text; take_option(&args, "--set", &text);) {
-    try {
-      overrides.push_back(mavstack::runtime::parse_override(text));
-    } catch (const std::invalid_argument& e) {
-      std::fprintf(stderr, "mav run: %s\n", e.what());
-      return kExitConfig;
-    }
-  }
-  if (args.size() != 1) return usage(stderr, kExitConfig);
+  if (files.size() != 1) return usage(stderr, kExitUsage);
   mavstack::runtime::ProcessSpec spec;
   try {
-    spec = mavstack::runtime::load_process_file(args[0], mavstack::runtime::builtin_registry(), overrides);
+    spec = mavstack::runtime::load_process_file(files[0], mavstack::runtime::builtin_registry(), overrides);
     mavstack::runtime::check_overrides_applied(overrides, {&spec});
   } catch (const mavstack::config::ConfigError& e) {
     std::fprintf(stderr, "%s\n", e.what());
-    return kExitConfig;
+    return kExitUsage;
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "mav run: %s\n", e.what());
-    return kExitConfig;
+    return kExitUsage;
   }
   if (domain >= 0) spec.domain_id = domain;
   if (!profile.empty()) spec.participant_profile = profile;
@@ -186,8 +166,9 @@ int cmd_run(std::vector<std::string> args) {
 }
 
 int cmd_check(const std::vector<std::string>& args) {
-  if (args.empty()) return usage(stderr, kExitConfig);
-  for (const std::string& file : args) {
+  const std::vector<std::string> files = ArgParser().parse(args);
+  if (files.empty()) return usage(stderr, kExitUsage);
+  for (const std::string& file : files) {
     try {
       const auto root = mavstack::config::ConfigNode::load_file(file);
       if (root.is_map() && root.has("process")) {
@@ -204,7 +185,7 @@ int cmd_check(const std::vector<std::string>& args) {
       std::printf("%s: ok\n", file.c_str());
     } catch (const mavstack::config::ConfigError& e) {
       std::fprintf(stderr, "%s\n", e.what());
-      return kExitConfig;
+      return kExitUsage;
     }
   }
   return 0;
@@ -212,11 +193,16 @@ int cmd_check(const std::vector<std::string>& args) {
 
 pid_t spawn(const std::vector<std::string>& argv) { return mavstack::tools::spawn_self(argv, false); }
 
-int cmd_demo(std::vector<std::string> args) {
+int cmd_demo(const std::vector<std::string>& args) {
+  std::string domain_text, profile = "mavstack_localhost";
+  no_positional(ArgParser().value("--domain", &domain_text).value("--profile", &profile).parse(args));
   int domain = mavstack::dds::default_domain_id();
-  take_domain(&args, &domain);
-  std::string profile = "mavstack_localhost";
-  take_option(&args, "--profile", &profile);
+  try {
+    if (!domain_text.empty()) domain = parse_domain(domain_text);
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "mav demo: %s\n", e.what());
+    return kExitUsage;
+  }
   const std::string dir = std::string(MAVSTACK_SOURCE_DIR) + "/deploy/processes/";
   std::printf("mav demo: two processes on domain %d, one 1 kHz ImuSample stream; the monitor prints rate, losses\n"
               "and one-hop latency (arrival - stamp) once per second.\n", domain);
@@ -243,7 +229,8 @@ int cmd_demo(std::vector<std::string> args) {
   return failures == 0 ? 0 : 1;
 }
 
-int cmd_components() {
+int cmd_components(const std::vector<std::string>& args) {
+  no_positional(ArgParser().parse(args));
   for (const auto& e : mavstack::runtime::builtin_registry().entries()) {
     std::printf("%-20s %s\n", e.type.c_str(), e.description.c_str());
   }
@@ -252,7 +239,7 @@ int cmd_components() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2) return usage(stderr, kExitConfig);
+  if (argc < 2) return usage(stderr, kExitUsage);
   const std::string cmd = argv[1];
   std::vector<std::string> args(argv + 2, argv + argc);
   try {
@@ -260,7 +247,7 @@ int main(int argc, char** argv) {
     if (cmd == "run") return cmd_run(args);
     if (cmd == "check") return cmd_check(args);
     if (cmd == "demo") return cmd_demo(args);
-    if (cmd == "components") return cmd_components();
+    if (cmd == "components") return cmd_components(args);
     if (cmd == "alloc") return mavstack::tools::run_alloc(args);
     if (cmd == "fly") {
       install_signal_handlers();
@@ -279,13 +266,15 @@ int main(int argc, char** argv) {
     if (cmd == "replay") { install_signal_handlers(); return mavstack::tools::run_replay(args, g_stop); }
     if (cmd == "report") return mavstack::tools::run_report(args);
     if (cmd == "help" || cmd == "--help" || cmd == "-h") return usage(stdout, 0);
+  } catch (const UsageError&) {  // the commands of this file: the usage above
+    return usage(stderr, kExitUsage);
   } catch (const mavstack::config::ConfigError& e) {
     std::fprintf(stderr, "%s\n", e.what());
-    return kExitConfig;
+    return kExitUsage;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "mav %s: %s\n", cmd.c_str(), e.what());
     return 1;
   }
   std::fprintf(stderr, "mav: unknown command '%s'\n", cmd.c_str());
-  return usage(stderr, kExitConfig);
+  return usage(stderr, kExitUsage);
 }

@@ -3,18 +3,16 @@
 #include <sys/resource.h>
 
 #include <cstdio>
-#include <cstdlib>
 #include <memory>
-#include <sstream>
+#include <optional>
 #include <stdexcept>
 
 #include "mavstack/dds/participant.hpp"
 #include "mavstack/recorder/recorder.hpp"
+#include "cli_args.hpp"
 
 namespace mavstack::tools {
 namespace {
-constexpr int kExitUsage = 2;
-
 int usage() {
   std::fprintf(stderr, "usage: mav record FILE.mcap [--domain N] [--topics a,b,...] [--duration S] [--count N]\n");
   return kExitUsage;
@@ -27,49 +25,43 @@ double cpu_seconds() {
          static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec) * 1e-6;
 }
 
-bool parse_number(const std::string& s, double* out) {
-  char* end = nullptr;
-  *out = std::strtod(s.c_str(), &end);
-  return !s.empty() && *end == '\0' && *out >= 0.0;
-}
 }  // namespace
 
 int run_record(const std::vector<std::string>& args, const std::atomic<bool>& stop) {
   recorder::RecorderOptions options;
   options.domain_id = dds::default_domain_id();
-  std::string file;
   double duration_s = 0.0, count = 0.0;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    const bool has_value = i + 1 < args.size();
-    double v = 0.0;
-    if (a == "--domain" && has_value) {
-      if (!parse_number(args[++i], &v) || v > 232 || v != static_cast<int>(v)) {
-        std::fprintf(stderr, "mav record: --domain: expected 0..232, got '%s'\n", args[i].c_str());
-        return kExitUsage;
-      }
-      options.domain_id = static_cast<int>(v);
-    } else if (a == "--topics" && has_value) {
-      std::stringstream list(args[++i]);
-      for (std::string t; std::getline(list, t, ',');)
-        if (!t.empty()) options.topics.push_back(t);
-    } else if (a == "--duration" && has_value) {
-      if (!parse_number(args[++i], &duration_s)) {
-        std::fprintf(stderr, "mav record: --duration: expected seconds >= 0, got '%s'\n", args[i].c_str());
-        return kExitUsage;
-      }
-    } else if (a == "--count" && has_value) {
-      if (!parse_number(args[++i], &count) || count != static_cast<double>(static_cast<uint64_t>(count))) {
-        std::fprintf(stderr, "mav record: --count: expected an integer >= 0, got '%s'\n", args[i].c_str());
-        return kExitUsage;
-      }
-    } else if (!a.empty() && a[0] != '-' && file.empty()) {
-      file = a;
-    } else {
-      return usage();
-    }
+  std::vector<std::string> files;
+  try {
+    files = ArgParser()
+                .option("--domain", 1, [&](const std::vector<std::string>& v) { options.domain_id = parse_domain(v[0]); })
+                .option("--topics", 1,
+                        [&](const std::vector<std::string>& v) {
+                          for (const std::string& t : split_list(v[0])) options.topics.push_back(t);
+                        })
+                .option("--duration", 1,
+                        [&](const std::vector<std::string>& v) {
+                          const std::optional<double> x = parse_number(v[0]);
+                          if (!x || *x < 0.0) throw std::invalid_argument("--duration: expected seconds >= 0, got '" + v[0] + "'");
+                          duration_s = *x;
+                        })
+                .option("--count", 1,
+                        [&](const std::vector<std::string>& v) {
+                          const std::optional<double> x = parse_number(v[0]);
+                          if (!x || *x < 0.0 || *x != static_cast<double>(static_cast<uint64_t>(*x))) {
+                            throw std::invalid_argument("--count: expected an integer >= 0, got '" + v[0] + "'");
+                          }
+                          count = *x;
+                        })
+                .parse(args);
+  } catch (const UsageError&) {
+    return usage();
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "mav record: %s\n", e.what());
+    return kExitUsage;
   }
-  if (file.empty()) return usage();
+  if (files.size() != 1) return usage();
+  const std::string& file = files[0];
 
   std::unique_ptr<recorder::Recorder> rec;
   try {

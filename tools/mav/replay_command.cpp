@@ -12,7 +12,6 @@
 #include <map>
 #include <memory>
 #include <optional>
-#include <sstream>
 #include <stdexcept>
 
 #include "mavstack/common/clock.hpp"
@@ -23,10 +22,10 @@
 #include "mavstack/recorder/mcap_reader.hpp"
 #include "mavstack/replay/replay_pacer.hpp"
 #include "mavstack/replay/replay_schedule.hpp"
+#include "cli_args.hpp"
 
 namespace mavstack::tools {
 namespace {
-constexpr int kExitUsage = 2;
 constexpr double kMatchTimeoutS = 10.0;
 // A writer that has matched a reader does not mean the reader has matched the writer (the two SEDP
 // announcements cross independently), and a best-effort reader drops samples of writers it has not
@@ -49,13 +48,6 @@ int usage() {
 int fail(const std::string& what) {
   std::fprintf(stderr, "mav replay: %s\n", what.c_str());
   return kExitUsage;
-}
-
-std::optional<double> parse_number(const std::string& s) {
-  char* end = nullptr;
-  const double v = std::strtod(s.c_str(), &end);
-  if (s.empty() || *end != '\0' || !std::isfinite(v)) return std::nullopt;
-  return v;
 }
 
 struct Recording {
@@ -112,46 +104,50 @@ bool sleep_until(std::int64_t due_ns, const std::atomic<bool>& stop) {
 }  // namespace
 
 int run_replay(const std::vector<std::string>& args, const std::atomic<bool>& stop) {
-  std::string file;
   std::vector<std::string> topics;
   double rate = 1.0;
   int domain = dds::default_domain_id();
   int wait_readers = 1;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    const bool has_value = i + 1 < args.size();
-    if (a == "--topics" && has_value) {
-      std::stringstream list(args[++i]);
-      for (std::string t; std::getline(list, t, ',');) {
-        if (t.empty()) continue;
-        try {
-          dds::TopicCatalog::builtin().get(t);
-        } catch (const std::invalid_argument& e) {
-          return fail(std::string("--topics: ") + e.what());
-        }
-        topics.push_back(t);
-      }
-    } else if (a == "--rate" && has_value) {
-      const auto v = parse_number(args[++i]);
-      if (!v || *v < 0.0) return fail("--rate: expected a number >= 0 (0: as fast as possible), got '" + args[i] + "'");
-      rate = *v;
-    } else if (a == "--domain" && has_value) {
-      const auto v = parse_number(args[++i]);
-      if (!v || *v < 0 || *v > 232 || *v != std::floor(*v)) return fail("--domain: expected 0..232, got '" + args[i] + "'");
-      domain = static_cast<int>(*v);
-    } else if (a == "--wait-readers" && has_value) {
-      const auto v = parse_number(args[++i]);
-      if (!v || *v < 0 || *v > 1000 || *v != std::floor(*v)) {
-        return fail("--wait-readers: expected an integer >= 0, got '" + args[i] + "'");
-      }
-      wait_readers = static_cast<int>(*v);
-    } else if (!a.empty() && a[0] != '-' && file.empty()) {
-      file = a;
-    } else {
-      return usage();
-    }
+  std::vector<std::string> files;
+  try {
+    files = ArgParser()
+                .option("--topics", 1,
+                        [&](const std::vector<std::string>& v) {
+                          for (const std::string& t : split_list(v[0])) {
+                            try {
+                              dds::TopicCatalog::builtin().get(t);
+                            } catch (const std::invalid_argument& e) {
+                              throw std::invalid_argument(std::string("--topics: ") + e.what());
+                            }
+                            topics.push_back(t);
+                          }
+                        })
+                .option("--rate", 1,
+                        [&](const std::vector<std::string>& v) {
+                          const std::optional<double> x = parse_number(v[0]);
+                          if (!x || *x < 0.0) {
+                            throw std::invalid_argument("--rate: expected a number >= 0 (0: as fast as possible), got '" +
+                                                        v[0] + "'");
+                          }
+                          rate = *x;
+                        })
+                .option("--domain", 1, [&](const std::vector<std::string>& v) { domain = parse_domain(v[0]); })
+                .option("--wait-readers", 1,
+                        [&](const std::vector<std::string>& v) {
+                          const std::optional<double> x = parse_number(v[0]);
+                          if (!x || *x < 0 || *x > 1000 || *x != std::floor(*x)) {
+                            throw std::invalid_argument("--wait-readers: expected an integer >= 0, got '" + v[0] + "'");
+                          }
+                          wait_readers = static_cast<int>(*x);
+                        })
+                .parse(args);
+  } catch (const UsageError&) {
+    return usage();
+  } catch (const std::invalid_argument& e) {
+    return fail(e.what());
   }
-  if (file.empty()) return usage();
+  if (files.size() != 1) return usage();
+  const std::string& file = files[0];
   if (::access(file.c_str(), R_OK) != 0) return fail(file + ": " + std::strerror(errno));
 
   Recording rec;

@@ -16,11 +16,11 @@
 #include "mavstack/dds/topic_catalog.hpp"
 #include "mavstack/report/flight_report.hpp"
 #include "mavstack/report/report_output.hpp"
+#include "cli_args.hpp"
 #include "recording_loader.hpp"
 
 namespace mavstack::tools {
 namespace {
-constexpr int kExitUsage = 2;
 constexpr int kExitPlots = 3;
 constexpr std::size_t kPlotDecimation = 10;  // plot every 10th sample; statistics use all of them
 
@@ -73,22 +73,16 @@ int usage() {
 }  // namespace
 
 int run_report(const std::vector<std::string>& args) {
-  std::string file, out_dir, vehicle;
+  std::string out_dir, vehicle;
   bool json = false;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--json") {
-      json = true;
-    } else if (args[i] == "--out" && i + 1 < args.size()) {
-      out_dir = args[++i];
-    } else if (args[i] == "--vehicle" && i + 1 < args.size()) {
-      vehicle = args[++i];
-    } else if (file.empty() && !args[i].empty() && args[i][0] != '-') {
-      file = args[i];
-    } else {
-      return usage();
-    }
+  std::vector<std::string> files;
+  try {
+    files = ArgParser().flag("--json", &json).value("--out", &out_dir).value("--vehicle", &vehicle).parse(args);
+  } catch (const UsageError&) {
+    return usage();
   }
-  if (file.empty()) return usage();
+  if (files.size() != 1) return usage();
+  const std::string& file = files[0];
   if (out_dir.empty()) {
     const std::filesystem::path p(file);
     out_dir = (p.extension() == ".mcap" ? (p.parent_path() / p.stem()).string() : file) + "_report";

@@ -3,10 +3,12 @@
 #include <cstdio>
 #include <string>
 
+#include "mavstack/common/json_writer.hpp"
 #include "mavstack/config/config_node.hpp"
 #include "mavstack/trajectory/time_allocation.hpp"
 #include "mavstack/trajectory/trajectory_request.hpp"
 #include "mavstack/trajectory/trajectory_request_config.hpp"
+#include "cli_args.hpp"
 
 namespace mavstack::tools {
 namespace {
@@ -20,21 +22,21 @@ int traj_usage() {
 
 void print_json(const trajectory::PlannedTrajectory& plan) {
   // %.17g round-trips every double: the output is used to check optimality independently.
-  std::printf("{\"optimize\": \"%s\", \"degree\": %d, \"segments\": [", std::string(trajectory::objective_name(plan.optimize)).c_str(),
-              plan.degree);
-  const auto& segs = plan.trajectory.segments();
-  for (std::size_t m = 0; m < segs.size(); ++m) {
-    std::printf("%s{\"duration\": %.17g, \"coefficients\": {", m ? ", " : "", segs[m].duration_s);
+  constexpr const char* kNumber = "%.17g";
+  json::JsonWriter w;
+  w.begin_object().key("optimize").string(trajectory::objective_name(plan.optimize)).key("degree").integer(plan.degree);
+  w.key("segments").begin_array();
+  for (const trajectory::Segment& segment : plan.trajectory.segments()) {
+    w.begin_object().key("duration").number(segment.duration_s, kNumber).key("coefficients").begin_object();
     for (int axis = 0; axis < 4; ++axis) {
-      std::printf("%s\"%s\": [", axis ? ", " : "", kAxisNames[axis]);
-      for (Eigen::Index k = 0; k < segs[m].coefficients.cols(); ++k) {
-        std::printf("%s%.17g", k ? ", " : "", segs[m].coefficients(axis, k));
-      }
-      std::printf("]");
+      w.key(kAxisNames[axis]).begin_array();
+      for (Eigen::Index k = 0; k < segment.coefficients.cols(); ++k) w.number(segment.coefficients(axis, k), kNumber);
+      w.end_array();
     }
-    std::printf("}}");
+    w.end_object().end_object();
   }
-  std::printf("], \"cost\": %.17g}\n", plan.cost);
+  w.end_array().key("cost").number(plan.cost, kNumber).end_object();
+  std::printf("%s\n", w.text().c_str());
 }
 
 void print_summary(const trajectory::PlannedTrajectory& plan) {
@@ -57,19 +59,15 @@ void print_summary(const trajectory::PlannedTrajectory& plan) {
 }  // namespace
 
 int run_traj(const std::vector<std::string>& args) {
-  if (args.empty() || args[0] != "plan") return traj_usage();
-  std::string file;
   bool json = false;
-  for (std::size_t i = 1; i < args.size(); ++i) {
-    if (args[i] == "--json") {
-      json = true;
-    } else if (file.empty()) {
-      file = args[i];
-    } else {
-      return traj_usage();
-    }
+  std::vector<std::string> positional;
+  try {
+    positional = ArgParser().flag("--json", &json).parse(args);
+  } catch (const UsageError&) {
+    return traj_usage();
   }
-  if (file.empty()) return traj_usage();
+  if (positional.size() != 2 || positional[0] != "plan") return traj_usage();
+  const std::string& file = positional[1];
   try {
     const config::ConfigNode root = config::ConfigNode::load_file(file);
     const trajectory::TrajectoryRequest request = trajectory::load_trajectory_request(root);
