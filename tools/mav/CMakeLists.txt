@@ -8,7 +8,7 @@ target_link_libraries(mavstack_mav_cli PUBLIC mavstack::scenario mavstack::commo
 add_executable(mav main.cpp fly_command.cpp launch_command.cpp alloc_command.cpp traj_command.cpp record_command.cpp
                    sysid_command.cpp report_command.cpp replay_command.cpp)
 target_link_libraries(mav PRIVATE mavstack_mav_cli mavstack::scenario
-                          mavstack::sysid mavstack::sysid_recording mavstack::sysid_excitation mavstack_sysid_conversions mavstack::mcap mavstack_sim_conversions mavstack::sim
+                          mavstack::sysid mavstack::sysid_recording mavstack::sysid_excitation mavstack::mcap mavstack_sim_conversions mavstack::sim
                           mavstack::builtin mavstack::runtime mavstack::dds mavstack::config
                                   mavstack::vehicle mavstack::common mavstack::allocation mavstack::trajectory
                                   mavstack::trajectory_msg mavstack_trajectory_service_conversions mavstack::recorder mavstack::report_loader mavstack::replay)

@@ -70,7 +70,7 @@ class Supervisor {
   /// Supervises until every started process has ended (see the class comment). Call once.
   SupervisorResult run(const std::atomic<bool>& stop);
 
-  /// Restarts of process i (in constructor order) so far.
+  /// Restarts of process i (in constructor order); read it once run() has returned (not synchronized).
   int restarts(std::size_t i) const { return children_[i].restarts; }
 
  private:
