@@ -4,7 +4,7 @@
 # needs less CPU (docs/BENCHMARKS.md). One priority for all: different FIFO priorities along the chain cost more CPU and
 # latency (measured: docs/BENCHMARKS.md; probably Fast DDS's shared-memory locks spinning). Without
 # CAP_SYS_NICE (or root), or with fewer CPUs, each process warns and runs with normal scheduling / anywhere.
-# For real-time flights (scenario `mode: realtime`, e.g. deploy/scenarios/latency_serial.yaml): in lockstep
+# For real-time flights (scenario `clock: realtime`, e.g. deploy/scenarios/latency_serial.yaml): in lockstep
 # the chain runs flat out and, at SCHED_FIFO, leaves other processes only the kernel's 5 % of these CPUs.
 deployment:
   name: sim_multi_process_fifo

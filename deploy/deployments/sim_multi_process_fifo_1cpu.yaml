@@ -6,7 +6,7 @@
 # and about as fast on that of 2026-12-22, with the least CPU on both; with a recorder it is slower (the
 # chain's UDP sends to the recorder all queue on this one CPU).
 # Without CAP_SYS_NICE (or root), or with one CPU only, each process warns and runs with normal scheduling /
-# anywhere. For real-time flights only (scenario `mode: realtime`, e.g. deploy/scenarios/latency_serial.yaml):
+# anywhere. For real-time flights only (scenario `clock: realtime`, e.g. deploy/scenarios/latency_serial.yaml):
 # in lockstep the chain runs flat out and, at SCHED_FIFO, leaves other processes 5 % of that CPU.
 deployment:
   name: sim_multi_process_fifo_1cpu

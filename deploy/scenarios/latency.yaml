@@ -5,7 +5,7 @@
 scenario:
   name: latency
   deployment: ../deployments/sim_multi_process.yaml
-  mode: realtime
+  clock: realtime
   timeout_s: 120
 phases:
   - {name: takeoff, trajectory: ../trajectories/takeoff.yaml, settle_s: 1.0}

@@ -6,7 +6,7 @@
 scenario:
   name: latency_serial
   deployment: ../deployments/sim_multi_process.yaml
-  mode: realtime
+  clock: realtime
   set: ["rate_controller.trigger=command"]
   timeout_s: 120
 phases:

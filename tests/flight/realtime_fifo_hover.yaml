@@ -5,7 +5,7 @@
 scenario:
   name: realtime_fifo_hover
   deployment: ../../deploy/deployments/sim_multi_process_fifo.yaml
-  mode: realtime
+  clock: realtime
   timeout_s: 120
 phases:
   - {name: takeoff, trajectory: ../../deploy/trajectories/takeoff.yaml, settle_s: 1.0}
