@@ -43,8 +43,23 @@ if(MAVSTACK_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
 endif()
 
-# Where executables look for deploy/ (QoS profiles) when run from the build tree.
+# The source tree, for tests and benchmarks only: the product finds its data at run time (mavstack::paths).
 set(MAVSTACK_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+
+# The build tree has the install layout: bin/mav, lib/ with the SDK's shared libraries, share/mavstack (a
+# link to deploy/). mavstack::paths::data_dir() goes from the library's (or the executable's) folder to
+# share/mavstack by the same relative path in both, so nothing absolute is compiled in.
+include(GNUInstallDirs)
+file(RELATIVE_PATH MAVSTACK_LIBDIR_TO_DATADIR ${CMAKE_INSTALL_FULL_LIBDIR} ${CMAKE_INSTALL_FULL_DATADIR}/mavstack)
+file(RELATIVE_PATH MAVSTACK_BINDIR_TO_DATADIR ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR}/mavstack)
+file(RELATIVE_PATH MAVSTACK_BINDIR_TO_LIBDIR ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+file(RELATIVE_PATH mavstack_rel_libdir ${CMAKE_INSTALL_PREFIX} ${CMAKE_INSTALL_FULL_LIBDIR})
+file(RELATIVE_PATH mavstack_rel_bindir ${CMAKE_INSTALL_PREFIX} ${CMAKE_INSTALL_FULL_BINDIR})
+file(RELATIVE_PATH mavstack_rel_datadir ${CMAKE_INSTALL_PREFIX} ${CMAKE_INSTALL_FULL_DATADIR})
+set(MAVSTACK_BUILD_LIBDIR ${CMAKE_BINARY_DIR}/${mavstack_rel_libdir})
+set(MAVSTACK_BUILD_BINDIR ${CMAKE_BINARY_DIR}/${mavstack_rel_bindir})
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/${mavstack_rel_datadir})
+file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/deploy ${CMAKE_BINARY_DIR}/${mavstack_rel_datadir}/mavstack SYMBOLIC)
 
 add_subdirectory(idl)
 add_subdirectory(components)

@@ -34,7 +34,7 @@ add_custom_command(
   COMMENT "embedding IDL and topics.yaml"
   VERBATIM)
 
-add_library(mavstack_idl ${generated} ${embedded} src/type_table.cpp)
+add_library(mavstack_idl SHARED ${generated} ${embedded} src/type_table.cpp)
 add_library(mavstack::idl ALIAS mavstack_idl)
 target_include_directories(mavstack_idl PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/gen>

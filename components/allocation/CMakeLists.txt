@@ -1,5 +1,5 @@
 # components/allocation/CMakeLists.txt: control allocation (Eq. 15-18), rotor layouts as plugins.
-add_library(mavstack_allocation
+add_library(mavstack_allocation SHARED
   src/geometry.cpp src/geometry_registry.cpp src/allocator.cpp src/bounded_lp.cpp
   src/allocation_setup.cpp
   geometries/hexa_x.cpp geometries/hexa_plus.cpp geometries/quad_x.cpp geometries/quad_plus.cpp
@@ -10,7 +10,7 @@ target_include_directories(mavstack_allocation
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # config and vehicle are public: a geometry factory (plugin) reads GeometryParams through them.
 target_link_libraries(mavstack_allocation
-  PUBLIC Eigen3::Eigen mavstack::config mavstack::vehicle PRIVATE ${CMAKE_DL_LIBS})
+  PUBLIC Eigen3::Eigen mavstack::config mavstack::vehicle PRIVATE mavstack::common ${CMAKE_DL_LIBS})
 
 if(MAVSTACK_BUILD_TESTS)
   # Plugins that must be refused: one built for another ABI version, one without the entry point.

@@ -1,12 +1,8 @@
 # The DDS runtime every node uses: one participant per process, typed writers/readers, the topic table.
-add_library(mavstack_dds src/topic_catalog.cpp src/deadline_monitor.cpp src/fastdds_runtime.cpp)
+add_library(mavstack_dds SHARED src/topic_catalog.cpp src/deadline_monitor.cpp src/fastdds_runtime.cpp)
 add_library(mavstack::dds ALIAS mavstack_dds)
 target_include_directories(mavstack_dds PUBLIC include)
 target_link_libraries(mavstack_dds PUBLIC mavstack::idl PRIVATE mavstack::config mavstack::common fastrtps)
-include(GNUInstallDirs)
-target_compile_definitions(mavstack_dds PRIVATE
-  MAVSTACK_SOURCE_QOS_FILE="${MAVSTACK_SOURCE_DIR}/deploy/qos/mavstack_profiles.xml"
-  MAVSTACK_INSTALLED_QOS_FILE="${CMAKE_INSTALL_FULL_DATADIR}/mavstack/qos/mavstack_profiles.xml")
 
 if(MAVSTACK_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -28,8 +28,8 @@ target_include_directories(mavstack_recorder PUBLIC include)
 target_include_directories(mavstack_recorder SYSTEM PRIVATE ${cyclone_gen}
   $<TARGET_PROPERTY:CycloneDDS::ddsc,INTERFACE_INCLUDE_DIRECTORIES>)
 target_link_libraries(mavstack_recorder PUBLIC mavstack::mcap PRIVATE mavstack_idl_cyclone CycloneDDS::ddsc
-                                                                        mavstack::dds mavstack::idl Threads::Threads)
-target_compile_definitions(mavstack_recorder PRIVATE MAVSTACK_SOURCE_DIR="${MAVSTACK_SOURCE_DIR}")
+                                                                        mavstack::dds mavstack::idl mavstack::common
+                                                                        Threads::Threads)
 
 if(MAVSTACK_BUILD_TESTS)
   add_executable(mcap_writer_test test/mcap_writer_test.cpp)

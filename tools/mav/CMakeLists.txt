@@ -5,5 +5,5 @@ target_link_libraries(mav PRIVATE mavstack::sysid mavstack::sysid_excitation mav
                           mavstack::builtin mavstack::runtime mavstack::dds mavstack::config
                                   mavstack::vehicle mavstack::common mavstack::allocation mavstack::trajectory
                                   mavstack::trajectory_msg mavstack_trajectory_service_conversions mavstack::recorder mavstack::report_loader mavstack::replay)
-set_target_properties(mav PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
-target_compile_definitions(mav PRIVATE MAVSTACK_SOURCE_DIR="${MAVSTACK_SOURCE_DIR}")
+# The install layout (bin/ beside lib/ and share/mavstack): mav finds its data as it would installed.
+set_target_properties(mav PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${MAVSTACK_BUILD_BINDIR})

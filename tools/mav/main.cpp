@@ -15,6 +15,7 @@
 #include "mavstack/allocation/allocation_setup.hpp"
 #include "mavstack/allocation/geometry_registry.hpp"
 #include "mavstack/common/log.hpp"
+#include "mavstack/common/paths.hpp"
 #include "mavstack/config/config_node.hpp"
 #include "mavstack/dds/participant.hpp"
 #include "mavstack/dds/topic_catalog.hpp"
@@ -70,7 +71,8 @@ int usage(std::FILE* out, int code) {
                "  report FILE.mcap [--json] [--out DIR]  flight report of a recording: tables, plots, index.html\n"
                "  replay FILE.mcap [--topics a,b] [--rate X] [--domain N] [--wait-readers N]  publish a recording again\n"
                "                                    with its timing, X times real time (0: as fast as possible)\n"
-               "Environment: MAVSTACK_DOMAIN_ID, MAVSTACK_QOS_FILE, MAVSTACK_LOG_LEVEL.\n");
+               "Environment: MAVSTACK_DOMAIN_ID, MAVSTACK_QOS_FILE, MAVSTACK_LOG_LEVEL, MAVSTACK_DATA_DIR (default:\n"
+               "  share/mavstack of the installation), MAVSTACK_PLUGIN_PATH (folders searched for plugin libraries).\n");
   return code;
 }
 
@@ -217,7 +219,7 @@ int cmd_demo(std::vector<std::string> args) {
   take_domain(&args, &domain);
   std::string profile = "mavstack_localhost";
   take_option(&args, "--profile", &profile);
-  const std::string dir = std::string(MAVSTACK_SOURCE_DIR) + "/deploy/processes/";
+  const std::string dir = mavstack::paths::data_file("processes") + "/";
   std::printf("mav demo: two processes on domain %d, one 1 kHz ImuSample stream; the monitor prints rate, losses\n"
               "and one-hop latency (arrival - stamp) once per second.\n", domain);
   std::fflush(stdout);

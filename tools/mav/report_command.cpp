@@ -13,6 +13,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "mavstack/common/paths.hpp"
 #include "mavstack/dds/topic_catalog.hpp"
 #include "mavstack/report/flight_report.hpp"
 #include "mavstack/report/report_output.hpp"
@@ -139,14 +140,14 @@ int run_report(const std::vector<std::string>& args) {
     for (const auto& p : result.phases) excitation = excitation || p.name == "excitation";
     if (!vehicle.empty() && excitation) {
       // Parameter identification on the excitation phase: estimates in sysid.txt, history in sysid.csv,
-      // the convergence plot from deploy/sysid/convergence.gp.
+      // the convergence plot from sysid/convergence.gp of the data folder.
       const std::filesystem::path dir(out_dir);
       RecordingOptions o{vehicle, (dir / "identified_vehicle.yaml").string(), "excitation", vehicle,
                          (dir / "sysid.csv").string()};
       std::FILE* text_out = std::fopen((dir / "sysid.txt").c_str(), "w");
       const int rc = text_out ? identify_recording(file, o, text_out) : 1;
       if (text_out) std::fclose(text_out);
-      const std::string script = std::string(MAVSTACK_SOURCE_DIR) + "/deploy/sysid/convergence.gp";
+      const std::string script = paths::data_file("sysid/convergence.gp");
       const std::string image = "sysid_convergence.png";
       if (rc != 0 || gnuplot.empty() ||
           !run_in(out_dir, gnuplot, {"-e", "csv='sysid.csv'; png='" + image + "'", script})) {

@@ -10,6 +10,7 @@
 #include "mavstack/allocation/allocation_setup.hpp"
 #include "mavstack/allocation/geometry_registry.hpp"
 #include "mavstack/common/eigen_arrays.hpp"
+#include "mavstack/common/paths.hpp"
 #include "mavstack/msg/sensors.h"
 #include "mavstack/msg/status.h"
 #include "mavstack/msg/type_table.hpp"
@@ -174,10 +175,10 @@ int identify_recording(const std::string& file, const RecordingOptions& o, std::
 
 int run_sysid(const std::vector<std::string>& arguments) {
   std::vector<std::string> args = arguments;
-  std::string vehicle_file, scenario_file = std::string(MAVSTACK_SOURCE_DIR) + "/deploy/scenarios/excitation.yaml";
+  std::string vehicle_file, scenario_file;
   std::string seconds, seed, csv, output;
   const bool simulate = take(&args, "--simulate", &vehicle_file);
-  take(&args, "--scenario", &scenario_file);
+  if (!take(&args, "--scenario", &scenario_file)) scenario_file = paths::data_file("scenarios/excitation.yaml");
   take(&args, "--seconds", &seconds);
   take(&args, "--seed", &seed);
   take(&args, "--csv", &csv);

@@ -1,5 +1,5 @@
 # components/common/config/CMakeLists.txt
-add_library(mavstack_config src/config_node.cpp)
+add_library(mavstack_config SHARED src/config_node.cpp)
 add_library(mavstack::config ALIAS mavstack_config)
 target_include_directories(mavstack_config PUBLIC include)
 # yaml-cpp is public: ConfigNode holds a YAML::Node. Eigen is only used by the .cpp.

@@ -1,7 +1,11 @@
-add_library(mavstack_common src/log.cpp src/latency_stats.cpp src/clock.cpp)
+add_library(mavstack_common SHARED src/log.cpp src/latency_stats.cpp src/clock.cpp src/paths.cpp)
 add_library(mavstack::common ALIAS mavstack_common)
 target_include_directories(mavstack_common PUBLIC include)
-target_link_libraries(mavstack_common PUBLIC Threads::Threads Eigen3::Eigen)
+target_link_libraries(mavstack_common PUBLIC Threads::Threads Eigen3::Eigen PRIVATE ${CMAKE_DL_LIBS})
+# paths::data_dir() finds share/mavstack from the library's or the executable's folder (root CMakeLists.txt).
+# Relative install-layout facts, the same in the build tree: no absolute path is compiled in.
+target_compile_definitions(mavstack_common PRIVATE MAVSTACK_LIBDIR_TO_DATADIR="${MAVSTACK_LIBDIR_TO_DATADIR}"
+                                                   MAVSTACK_BINDIR_TO_DATADIR="${MAVSTACK_BINDIR_TO_DATADIR}")
 
 if(MAVSTACK_BUILD_TESTS)
   add_executable(common_test test/common_test.cpp)

@@ -1,5 +1,5 @@
 # components/common/vehicle/CMakeLists.txt
-add_library(mavstack_vehicle src/vehicle_description.cpp)
+add_library(mavstack_vehicle SHARED src/vehicle_description.cpp)
 add_library(mavstack::vehicle ALIAS mavstack_vehicle)
 target_include_directories(mavstack_vehicle
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)

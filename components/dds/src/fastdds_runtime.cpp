@@ -39,6 +39,7 @@
 
 #include "mavstack/common/latency_stats.hpp"
 #include "mavstack/common/log.hpp"
+#include "mavstack/common/paths.hpp"
 #include "mavstack/dds/deadline_monitor.hpp"
 #include "mavstack/dds/endpoint.hpp"
 #include "mavstack/dds/participant.hpp"
@@ -111,8 +112,7 @@ std::uint64_t dds_clock_now_ns() {
 
 std::string default_qos_file() {
   if (const char* env = std::getenv("MAVSTACK_QOS_FILE"); env != nullptr && *env != '\0') return env;
-  if (file_exists(MAVSTACK_SOURCE_QOS_FILE)) return MAVSTACK_SOURCE_QOS_FILE;
-  return MAVSTACK_INSTALLED_QOS_FILE;
+  return paths::data_file("qos/mavstack_profiles.xml");
 }
 
 int default_domain_id() {

@@ -12,6 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "mavstack/common/paths.hpp"
 #include "mavstack/dds/participant.hpp"
 #include "mavstack/dds/topic_catalog.hpp"
 #include "mavstack/msg/type_table.hpp"
@@ -50,7 +51,7 @@ std::string read_text_file(const std::string& path) {
 std::string config_path(const RecorderOptions& options) {
   if (!options.cyclone_config.empty()) return options.cyclone_config;
   if (const char* env = std::getenv("MAVSTACK_CYCLONE_CONFIG"); env && *env) return env;
-  return std::string(MAVSTACK_SOURCE_DIR) + "/deploy/cyclonedds/localhost.xml";
+  return paths::data_file("cyclonedds/localhost.xml");
 }
 
 // The stack's writer QoS decides what a reader may request (asking a best-effort writer for reliable

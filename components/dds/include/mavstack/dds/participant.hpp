@@ -14,7 +14,8 @@ struct ParticipantOptions {
   std::string qos_file;                       // empty: default_qos_file()
 };
 
-/// $MAVSTACK_QOS_FILE if set, else deploy/qos/mavstack_profiles.xml of the installed or source tree.
+/// $MAVSTACK_QOS_FILE if set, else qos/mavstack_profiles.xml of paths::data_dir() (the installed
+/// share/mavstack, or deploy/ through the build tree). @throws std::runtime_error if there is no data folder.
 std::string default_qos_file();
 /// $MAVSTACK_DOMAIN_ID if set (0..232), else 0.
 int default_domain_id();

@@ -16,7 +16,8 @@ namespace mavstack::recorder {
 struct RecorderOptions {
   int domain_id = 0;
   std::vector<std::string> topics;  // topic keys of idl/topics.yaml; empty: every topic of the catalog
-  /// Cyclone XML configuration file; empty: $MAVSTACK_CYCLONE_CONFIG, else deploy/cyclonedds/localhost.xml.
+  /// Cyclone XML configuration file; empty: $MAVSTACK_CYCLONE_CONFIG, else
+  /// cyclonedds/localhost.xml of paths::data_dir().
   std::string cyclone_config;
   McapWriterOptions mcap;
 };
