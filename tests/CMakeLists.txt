@@ -24,7 +24,7 @@ endfunction()
 config_error_test(unknown_component_type run unknown_component_type.yaml
   "5:11: components[0].type: unknown component type 'demo_sourse' (known: demo_source, latency_monitor, ...")
 config_error_test(unknown_key run unknown_key.yaml
-  "3:3: process: unknown key 'duraton_s' (known: name, domain_id, participant_profile, qos_file, duration_s, status_period_s, realtime_priority, cpus)")
+  "3:3: process: unknown key 'duraton_s' (known: name, domain_id, participant_profile, qos_file, duration_s, status_period_s, realtime_priority, cpus, plugins)")
 config_error_test(cpus run cpus.yaml "3:9: process.cpus: CPU -1 is not a CPU number")
 config_error_test(realtime_priority run realtime_priority.yaml
   "3:22: process.realtime_priority: must be in 0..99 (0: normal scheduling, 1..99: SCHED_FIFO priority)")
@@ -41,6 +41,15 @@ config_error_test(negative_mass check negative_mass.yaml "2:7: mass: must be > 0
 config_error_test(config_overlay_value run estimator_overlay.yaml "7:30: ordered_inputs: expected true or false, got 'maybe'")
 config_error_test(config_overlay_key run estimator_overlay_key.yaml
   "7:25: unknown key 'gate_chi3' (known: gravity, imu, pose, init, calibration, buffer_duration, imu_rate_hz, max_imu_gap, future_tolerance, gate_chi2, max_consecutive_rejections, pose_timeout, ordered_inputs)")
+# Component plugins: a library that does not load, one that lacks the entry point (found through
+# MAVSTACK_PLUGIN_PATH), both at their entry of process.plugins.
+config_error_test(missing_plugin run missing_plugin.yaml
+  "3:13: process.plugins[0]: cannot load component library '${bad}/libno_such_component.so': ...")
+add_test(NAME config_error.plugin_without_entry_point
+  COMMAND ${expect} 2 "${bad}/plugin_without_entry_point.yaml:3:13: process.plugins[0]: component library '$<TARGET_FILE:runtime_test_no_entry_point_plugin>' does not export mavstack_register_components: ..."
+          -- ${mav} run ${bad}/plugin_without_entry_point.yaml)
+set_tests_properties(config_error.plugin_without_entry_point PROPERTIES
+  ENVIRONMENT MAVSTACK_PLUGIN_PATH=$<TARGET_FILE_DIR:runtime_test_no_entry_point_plugin>)
 add_test(NAME config_error.missing_file
   COMMAND ${expect} 2 "${bad}/no_such_file.yaml: cannot open file: No such file or directory" -- ${mav} run ${bad}/no_such_file.yaml)
 

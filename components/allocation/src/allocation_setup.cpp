@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "mavstack/common/paths.hpp"
 #include "mavstack/config/config_node.hpp"
 
 namespace mavstack::allocation {
@@ -13,12 +14,10 @@ AllocationSetup load_allocation_setup(const config::ConfigNode& root, GeometryRe
   const config::ConfigNode allocation = root.child("allocation");
   const std::string& library = setup.vehicle.geometry_library;
   if (!library.empty()) {
-    std::filesystem::path path(library);
-    if (path.is_relative()) {
-      path = std::filesystem::path(root.file()).parent_path() / path;
-    }
+    const std::string path =
+        paths::resolve_plugin(library, std::filesystem::path(root.file()).parent_path().string());
     try {
-      registry->load_library(path.string());
+      registry->load_library(path);
     } catch (const std::runtime_error& e) {
       allocation.check(false, "library", e.what());
     }

@@ -17,6 +17,7 @@
 
 #include "mavstack/common/clock.hpp"
 #include "mavstack/common/log.hpp"
+#include "mavstack/common/paths.hpp"
 #include "mavstack/config/config_node.hpp"
 #include "mavstack/dds/endpoint.hpp"
 #include "mavstack/dds/participant.hpp"
@@ -141,7 +142,7 @@ ProcessSpec load_process_spec(const config::ConfigNode& root, const ComponentReg
   const config::ConfigNode proc = root.child("process");
   proc.reject_unknown_keys(
       {"name", "domain_id", "participant_profile", "qos_file", "duration_s", "status_period_s", "realtime_priority",
-       "cpus"});
+       "cpus", "plugins"});
   spec.name = proc.read_required<std::string>("name");
   proc.check(is_identifier(spec.name), "name", "expected letters, digits, '_' or '-'");
   proc.read_optional("domain_id", &spec.domain_id);
@@ -154,6 +155,34 @@ ProcessSpec load_process_spec(const config::ConfigNode& root, const ComponentReg
   proc.check(spec.status_period_s > 0.0, "status_period_s", "must be > 0");
   read_scheduling(proc, &spec);
 
+  // Plugins first: the components below may be of their types. The caller's registry stays as it is (another
+  // process file of a deployment has its own plugins); the entries of this one live as long as the specs.
+  std::shared_ptr<const ComponentRegistry> types(&registry, [](const ComponentRegistry*) {});
+  if (proc.has("plugins")) {
+    const config::ConfigNode libraries = proc.child("plugins");
+    if (!libraries.is_sequence() || libraries.size() == 0) {
+      libraries.fail("expected a non-empty list of component plugin libraries");
+    }
+    auto extended = std::make_shared<ComponentRegistry>(registry);
+    const std::string base_dir = std::filesystem::path(root.file()).parent_path().string();
+    for (std::size_t i = 0; i < libraries.size(); ++i) {
+      const config::ConfigNode library = libraries.at(i);
+      const std::string name = library.as<std::string>();
+      const std::string path = paths::resolve_plugin(name, base_dir);
+      try {
+        extended->load_library(path);
+      } catch (const std::runtime_error& e) {
+        // A bare name that is in none of the search folders was tried beside the file: say where else it was not.
+        const std::vector<std::string> search = paths::plugin_search_path();
+        const bool searched = name.find('/') == std::string::npos && !search.empty() &&
+                              path == paths::resolve_plugin("./" + name, base_dir);
+        library.fail(e.what() + (searched ? " (nor in MAVSTACK_PLUGIN_PATH: " + join(search) + ")" : ""));
+      }
+      spec.plugins.push_back(path);
+    }
+    types = std::move(extended);
+  }
+
   const config::ConfigNode list = root.child("components");
   if (!list.is_sequence() || list.size() == 0) list.fail("expected a non-empty list of components");
   std::set<std::string> names;
@@ -165,9 +194,9 @@ ProcessSpec load_process_spec(const config::ConfigNode& root, const ComponentReg
     c.check(is_identifier(cs.name), "name", "expected letters, digits, '_' or '-'");
     c.check(names.insert(cs.name).second, "name", "component name '" + cs.name + "' is used twice");
     cs.type = c.read_required<std::string>("type");
-    cs.entry = registry.find(cs.type);
+    cs.entry = std::shared_ptr<const ComponentRegistry::Entry>(types, types->find(cs.type));
     c.check(cs.entry != nullptr, "type",
-            "unknown component type '" + cs.type + "' (known: " + join(registry.types()) + ")");
+            "unknown component type '" + cs.type + "' (known: " + join(types->types()) + ")");
     // config_file is the base and config's keys override it (one shared file, a process's own changes).
     const auto file = [&] {
       return config::ConfigNode::load_file(root.resolve_path(c.read_required<std::string>("config_file")));

@@ -24,7 +24,8 @@ struct AllocationSetup {
 };
 
 /// Reads `root` (a whole vehicle file) with vehicle::load_vehicle_description, loads
-/// allocation.library into `registry` (a relative path is taken relative to the file's folder),
+/// allocation.library into `registry` (found as paths::resolve_plugin says: a bare file name in
+/// $MAVSTACK_PLUGIN_PATH, else, as any relative path, relative to the file's folder),
 /// creates the geometry and checks allocation.failed_rotors against its rotor count.
 /// @throws config::ConfigError naming file, line, column and key (also for plugin load errors,
 /// located at allocation.library, with the library's file and dlerror() in the reason).

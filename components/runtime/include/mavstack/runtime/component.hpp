@@ -41,6 +41,21 @@ struct ComponentContext {
   dds::Participant& participant;
 };
 
+/// Version of everything a component plugin shares with the host: Component, ComponentHealth,
+/// ComponentContext, ComponentRegistry, and the SDK libraries' types it uses (dds::Participant, Reader,
+/// Writer, config::ConfigNode, the message types). Bump it whenever one of their layouts changes.
+inline constexpr int kComponentAbiVersion = 1;
+
+class ComponentRegistry;
+
+/// Entry point a component plugin library exports (use MAVSTACK_COMPONENT_PLUGIN): registers its
+/// component types only if `host_abi_version` equals the plugin's kComponentAbiVersion, and always
+/// returns the plugin's kComponentAbiVersion so that the host can name both on a mismatch.
+extern "C" {
+using RegisterComponentsFunction = int (*)(ComponentRegistry* registry, int host_abi_version);
+}
+inline constexpr const char* kRegisterComponentsSymbol = "mavstack_register_components";
+
 /// Component types by name. load() validates a component's config before any DDS entity exists;
 /// make() builds it from the validated config.
 class ComponentRegistry {
@@ -70,9 +85,16 @@ class ComponentRegistry {
   std::vector<std::string> types() const;
   const std::vector<Entry>& entries() const { return entries_; }
 
+  /// dlopen()s `path` and calls its kRegisterComponentsSymbol. A library already loaded into this
+  /// registry (same canonical path) is skipped. It is never unloaded: the components it makes run its
+  /// code. Start-up only: entries found before may move. @throws std::runtime_error naming the file and dlerror(), the missing symbol, both ABI
+  /// versions, or what registration threw (a type registered twice); nothing is registered then.
+  void load_library(const std::string& path);
+
  private:
   void add_entry(Entry entry);
   std::vector<Entry> entries_;
+  std::vector<std::string> libraries_;  // canonical paths already loaded
 };
 
 /// Every component type built into mavstack, in one greppable list (components/runtime/src/builtin.cpp).
@@ -80,3 +102,13 @@ void register_builtin_components(ComponentRegistry& registry);
 /// The registry with the built-ins.
 const ComponentRegistry& builtin_registry();
 }  // namespace mavstack::runtime
+
+/// Defines the plugin entry point; `register_function` is `void f(ComponentRegistry&)`, calling add().
+#define MAVSTACK_COMPONENT_PLUGIN(register_function)                                        \
+  extern "C" __attribute__((visibility("default"))) int mavstack_register_components(       \
+      ::mavstack::runtime::ComponentRegistry* registry, int host_abi_version) {             \
+    if (host_abi_version == ::mavstack::runtime::kComponentAbiVersion) {                    \
+      register_function(*registry);                                                          \
+    }                                                                                        \
+    return ::mavstack::runtime::kComponentAbiVersion;                                       \
+  }

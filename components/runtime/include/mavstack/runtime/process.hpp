@@ -29,7 +29,8 @@ struct ComponentSpec {
   std::string name;  // instance name, unique in the process
   std::string type;  // registry type
   std::shared_ptr<const void> config;  // validated, type-specific
-  const ComponentRegistry::Entry* entry{nullptr};
+  // The type's entry; it keeps the process's registry alive when that has plugin types.
+  std::shared_ptr<const ComponentRegistry::Entry> entry;
   std::vector<std::string> overrides;  // texts of the ConfigOverrides applied to it
 };
 
@@ -39,6 +40,9 @@ struct ProcessSpec {
   int domain_id{-1};  // -1: default (MAVSTACK_DOMAIN_ID or 0)
   std::string participant_profile{"mavstack_localhost"};
   std::string qos_file;        // empty: default
+  // Component plugin libraries (process.plugins, resolved with paths::resolve_plugin), loaded into a copy of
+  // the registry given to load_process_spec before the components are read: their types are this file's.
+  std::vector<std::string> plugins;
   double duration_s{0.0};      // 0: until a signal, or until every component has finished
   double status_period_s{0.5}; // ComponentStatus heartbeat period
   int realtime_priority{0};    // SCHED_FIFO priority 1..99 of every thread (DDS's too); 0: normal scheduling
@@ -50,7 +54,8 @@ struct ProcessSpec {
   std::vector<ComponentSpec> components;
 };
 
-/// @throws config::ConfigError naming file, line and key path.
+/// @throws config::ConfigError naming file, line and key path (process.plugins[i] for a library that does
+/// not load, lacks the entry point or has another ABI version).
 ProcessSpec load_process_spec(const config::ConfigNode& root, const ComponentRegistry& registry,
                               const std::vector<ConfigOverride>& overrides = {});
 ProcessSpec load_process_file(const std::string& path, const ComponentRegistry& registry,
