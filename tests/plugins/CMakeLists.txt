@@ -5,6 +5,12 @@ add_test(NAME out_of_tree_geometry_plugin
           ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree_geometry $<TARGET_FILE:mav>)
 set_tests_properties(out_of_tree_geometry_plugin PROPERTIES TIMEOUT 600)
 
+# The whole install on its own: both out-of-tree examples (geometry, component) built against it, and a short
+# lockstep flight with the installed mav that has both in the loop (install_test.sh says what is checked).
+add_test(NAME installed_mav_flies_out_of_tree_plugins
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR} 150)
+set_tests_properties(installed_mav_flies_out_of_tree_plugins PROPERTIES TIMEOUT 600)
+
 # `mav alloc` on the shipped FireFly: rotor 1 lost leaves roll, pitch and thrust (yaw one-sided).
 set(mav $<TARGET_FILE:mav>)
 set(expect ${CMAKE_CURRENT_SOURCE_DIR}/../cli/expect.sh)
