@@ -12,15 +12,14 @@ if(MAVSTACK_BUILD_TESTS)
     test/plant_faults_test.cpp test/closed_loop_test.cpp test/dryden_gusts_test.cpp
     test/sim_config_test.cpp)
   target_link_libraries(sim_test PRIVATE mavstack::sim mavstack::config GTest::gtest_main)
-  # Where the shipped deploy/ files are.
-  target_compile_definitions(sim_test PRIVATE MAVSTACK_SOURCE_DIR="${MAVSTACK_SOURCE_DIR}")
+  # paths::data_file() finds the shipped deploy/ files.
+  target_link_libraries(sim_test PRIVATE mavstack::common)
   gtest_discover_tests(sim_test)
 endif()
 
 if(MAVSTACK_BUILD_BENCHMARKS)
   add_executable(plant_bench bench/plant_bench.cpp)
-  target_link_libraries(plant_bench PRIVATE mavstack::sim benchmark::benchmark)
-  target_compile_definitions(plant_bench PRIVATE MAVSTACK_SOURCE_DIR="${MAVSTACK_SOURCE_DIR}")
+  target_link_libraries(plant_bench PRIVATE mavstack::sim mavstack::common benchmark::benchmark)
 endif()
 
 # DDS node (component "plant") and its DDS-free conversions.
@@ -35,14 +34,13 @@ target_link_libraries(mavstack_sim_node
   PRIVATE mavstack_sim_conversions mavstack::dds mavstack::config mavstack::common)
 if(MAVSTACK_BUILD_TESTS)
   add_executable(plant_conversions_test test/plant_conversions_test.cpp)
-  target_link_libraries(plant_conversions_test PRIVATE mavstack_sim_conversions mavstack::config GTest::gtest_main)
-  target_compile_definitions(plant_conversions_test PRIVATE MAVSTACK_SOURCE_DIR="${MAVSTACK_SOURCE_DIR}")
+  target_link_libraries(plant_conversions_test PRIVATE mavstack_sim_conversions mavstack::config mavstack::common
+                                               GTest::gtest_main)
   gtest_discover_tests(plant_conversions_test)
 endif()
 if(MAVSTACK_BUILD_BENCHMARKS)
   add_executable(lockstep_bench bench/lockstep_bench.cpp)
   target_link_libraries(lockstep_bench PRIVATE mavstack::dds mavstack::common)
-  target_compile_definitions(lockstep_bench PRIVATE MAVSTACK_SOURCE_DIR="${MAVSTACK_SOURCE_DIR}"
-                                                    MAVSTACK_MAV="$<TARGET_FILE:mav>")
+  target_compile_definitions(lockstep_bench PRIVATE MAVSTACK_MAV="$<TARGET_FILE:mav>")
   add_dependencies(lockstep_bench mav)
 endif()

@@ -101,8 +101,8 @@ add_subdirectory(plugins)
 # Control nodes over DDS answer exactly what their cores compute.
 add_executable(control_nodes_test control/control_nodes_test.cpp)
 target_link_libraries(control_nodes_test PRIVATE mavstack::builtin mavstack::runtime mavstack::dds mavstack::config
-  mavstack::position_control mavstack::rate_control mavstack::allocation mavstack::trajectory_msg GTest::gtest_main)
-target_compile_definitions(control_nodes_test PRIVATE MAVSTACK_SOURCE_DIR="${MAVSTACK_SOURCE_DIR}")
+  mavstack::position_control mavstack::rate_control mavstack::allocation mavstack::trajectory_msg mavstack::common
+  GTest::gtest_main)
 gtest_discover_tests(control_nodes_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
 
 # The trajectory service over DDS: accepted requests published as planned, bad ones rejected with a reason.
@@ -115,7 +115,6 @@ gtest_discover_tests(trajectory_service_test DISCOVERY_TIMEOUT 30 PROPERTIES TIM
 add_executable(plant_node_test sim/plant_node_test.cpp)
 target_link_libraries(plant_node_test PRIVATE mavstack::builtin mavstack::runtime mavstack::dds mavstack::config
   mavstack::sim mavstack_sim_conversions mavstack::allocation mavstack::common GTest::gtest_main)
-target_compile_definitions(plant_node_test PRIVATE MAVSTACK_SOURCE_DIR="${MAVSTACK_SOURCE_DIR}")
 gtest_discover_tests(plant_node_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
 
 # mav launch: deployment start order, failures named, restart, signals, --host, config errors.
@@ -224,8 +223,8 @@ set_tests_properties(sysid_stack_excitation PROPERTIES TIMEOUT 300 RUN_SERIAL TR
 # The live sysid component over DDS.
 add_executable(sysid_node_test sysid/sysid_node_test.cpp)
 target_link_libraries(sysid_node_test PRIVATE mavstack::builtin mavstack::runtime mavstack::dds mavstack::config
-  mavstack::sysid_excitation mavstack_sim_conversions mavstack::allocation mavstack::vehicle GTest::gtest_main)
-target_compile_definitions(sysid_node_test PRIVATE MAVSTACK_SOURCE_DIR="${MAVSTACK_SOURCE_DIR}")
+  mavstack::sysid_excitation mavstack_sim_conversions mavstack::allocation mavstack::vehicle mavstack::common
+  GTest::gtest_main)
 gtest_discover_tests(sysid_node_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 180)
 
 # DDS tests that host a process spec on a thread (support/hosted_process.hpp).

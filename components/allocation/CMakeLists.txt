@@ -24,9 +24,8 @@ if(MAVSTACK_BUILD_TESTS)
     test/geometry_test.cpp test/allocator_test.cpp test/geometry_registry_test.cpp
     test/bounded_lp_test.cpp)
   target_include_directories(allocation_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(allocation_test PRIVATE mavstack::allocation GTest::gtest_main)
+  target_link_libraries(allocation_test PRIVATE mavstack::allocation mavstack::common GTest::gtest_main)
   target_compile_definitions(allocation_test PRIVATE
-    MAVSTACK_SOURCE_DIR="${MAVSTACK_SOURCE_DIR}"
     BAD_ABI_PLUGIN="$<TARGET_FILE:allocation_test_bad_abi_plugin>"
     NO_SYMBOL_PLUGIN="$<TARGET_FILE:allocation_test_no_symbol_plugin>"
     TEST_PLUGIN="$<TARGET_FILE:allocation_test_plugin>")
@@ -38,14 +37,11 @@ endif()
 if(MAVSTACK_BUILD_BENCHMARKS)
   add_executable(allocation_bench bench/allocation_bench.cpp)
   target_include_directories(allocation_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(allocation_bench PRIVATE mavstack::allocation benchmark::benchmark)
-  target_compile_definitions(allocation_bench PRIVATE MAVSTACK_SOURCE_DIR="${MAVSTACK_SOURCE_DIR}")
+  target_link_libraries(allocation_bench PRIVATE mavstack::allocation mavstack::common benchmark::benchmark)
   # Fixed number of calls per case, for instruction counts under valgrind --tool=callgrind.
   add_executable(allocation_callgrind_driver bench/allocation_callgrind_driver.cpp)
   target_include_directories(allocation_callgrind_driver PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(allocation_callgrind_driver PRIVATE mavstack::allocation)
-  target_compile_definitions(allocation_callgrind_driver PRIVATE
-    MAVSTACK_SOURCE_DIR="${MAVSTACK_SOURCE_DIR}")
+  target_link_libraries(allocation_callgrind_driver PRIVATE mavstack::allocation mavstack::common)
 endif()
 
 # DDS node (component "allocator") and its DDS-free conversions.

@@ -12,7 +12,7 @@ if(MAVSTACK_BUILD_TESTS)
   # The plant core generates the data; the config test builds ConfigNodes itself.
   target_link_libraries(estimation_test
     PRIVATE mavstack::estimation mavstack::sim mavstack::config mavstack::config_test_support GTest::gtest_main)
-  target_compile_definitions(estimation_test PRIVATE MAVSTACK_SOURCE_DIR="${MAVSTACK_SOURCE_DIR}")
+  target_link_libraries(estimation_test PRIVATE mavstack::common)  # paths::data_file(): deploy/estimation
   gtest_discover_tests(estimation_test DISCOVERY_TIMEOUT 30)
 endif()
 

@@ -12,16 +12,15 @@ if(MAVSTACK_BUILD_TESTS)
     test/inversion_controller_test.cpp test/inversion_controller_config_test.cpp test/pole_placement_test.cpp)
   target_link_libraries(position_control_test
     PRIVATE mavstack::position_control mavstack::config mavstack::config_test_support GTest::gtest_main)
-  # Where the shipped deploy/control/*.yaml files are.
-  target_compile_definitions(position_control_test PRIVATE MAVSTACK_SOURCE_DIR="${MAVSTACK_SOURCE_DIR}")
+  # paths::data_file() finds the shipped deploy/control/*.yaml files.
+  target_link_libraries(position_control_test PRIVATE mavstack::common)
   gtest_discover_tests(position_control_test)
 endif()
 
 if(MAVSTACK_BUILD_BENCHMARKS)
   add_executable(control_tick_bench bench/control_tick_bench.cpp)
   target_link_libraries(control_tick_bench
-    PRIVATE mavstack::position_control mavstack::rate_control mavstack::allocation benchmark::benchmark)
-  target_compile_definitions(control_tick_bench PRIVATE MAVSTACK_SOURCE_DIR="${MAVSTACK_SOURCE_DIR}")
+    PRIVATE mavstack::position_control mavstack::rate_control mavstack::allocation mavstack::common benchmark::benchmark)
 endif()
 
 # DDS node (component "position_controller") and its DDS-free conversions.

@@ -10,8 +10,8 @@ if(MAVSTACK_BUILD_TESTS)
     test/rate_controller_test.cpp test/rate_controller_config_test.cpp test/command_watchdog_test.cpp)
   # The config test builds ConfigNodes itself and catches ConfigError, so it links config directly.
   target_link_libraries(rate_control_test PRIVATE mavstack::rate_control mavstack::config mavstack::config_test_support GTest::gtest_main)
-  # Where the shipped deploy/control/*.yaml files are.
-  target_compile_definitions(rate_control_test PRIVATE MAVSTACK_SOURCE_DIR="${MAVSTACK_SOURCE_DIR}")
+  # paths::data_file() finds the shipped deploy/control/*.yaml files.
+  target_link_libraries(rate_control_test PRIVATE mavstack::common)
   gtest_discover_tests(rate_control_test)
 endif()
 

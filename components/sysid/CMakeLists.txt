@@ -16,7 +16,7 @@ if(MAVSTACK_BUILD_TESTS)
   add_executable(sysid_test
     test/thrust_estimator_test.cpp test/rate_axis_ekf_test.cpp test/sysid_config_test.cpp)
   target_link_libraries(sysid_test PRIVATE mavstack::sysid mavstack::config mavstack::vehicle GTest::gtest_main)
-  target_compile_definitions(sysid_test PRIVATE MAVSTACK_SOURCE_DIR="${MAVSTACK_SOURCE_DIR}")
+  target_link_libraries(sysid_test PRIVATE mavstack::common)  # paths::data_file(): the shipped deploy/ files
   gtest_discover_tests(sysid_test)
 
   # Simulated excited flights: identification accuracy and tracking with the identified k.
@@ -24,7 +24,7 @@ if(MAVSTACK_BUILD_TESTS)
   target_link_libraries(sysid_flight_test PRIVATE mavstack::sysid mavstack::sysid_excitation mavstack::sim
     mavstack::allocation mavstack::position_control mavstack::rate_control mavstack::trajectory mavstack::config
     mavstack::vehicle GTest::gtest_main)
-  target_compile_definitions(sysid_flight_test PRIVATE MAVSTACK_SOURCE_DIR="${MAVSTACK_SOURCE_DIR}")
+  target_link_libraries(sysid_flight_test PRIVATE mavstack::common)
   gtest_discover_tests(sysid_flight_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300)
 endif()
 

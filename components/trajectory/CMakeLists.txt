@@ -12,7 +12,7 @@ if(MAVSTACK_BUILD_TESTS)
     test/piecewise_polynomial_test.cpp test/polynomial_planner_test.cpp test/segment_extrema_test.cpp
     test/time_allocation_test.cpp test/trajectory_request_test.cpp test/trajectory_request_config_test.cpp)
   target_link_libraries(trajectory_test PRIVATE mavstack::trajectory mavstack::config GTest::gtest_main)
-  target_compile_definitions(trajectory_test PRIVATE MAVSTACK_SOURCE_DIR="${MAVSTACK_SOURCE_DIR}")
+  target_link_libraries(trajectory_test PRIVATE mavstack::common)  # paths::data_file(): deploy/trajectories
   gtest_discover_tests(trajectory_test PROPERTIES TIMEOUT 300)
 
   # `mav traj plan --json` parsed back: coefficients hit the waypoints, joints are continuous up to snap,

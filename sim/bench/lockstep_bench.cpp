@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "mavstack/common/clock.hpp"
+#include "mavstack/common/paths.hpp"
 #include "mavstack/dds/endpoint.hpp"
 #include "mavstack/msg/control.h"
 #include "mavstack/msg/sensors.h"
@@ -26,7 +27,7 @@ int main(int argc, char** argv) {
     if (std::strcmp(argv[i], "--seconds") == 0) seconds = std::atof(argv[i + 1]);
     if (std::strcmp(argv[i], "--domain") == 0) domain = std::atoi(argv[i + 1]);
   }
-  const std::string process_file = std::string(MAVSTACK_SOURCE_DIR) + "/deploy/processes/plant_lockstep.yaml";
+  const std::string process_file = paths::data_file("processes/plant_lockstep.yaml");
   dds::ParticipantOptions o;
   o.domain_id = domain;
   o.name = "lockstep_bench";

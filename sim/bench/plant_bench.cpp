@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "mavstack/common/paths.hpp"
 #include "mavstack/sim/plant.hpp"
 #include "mavstack/vehicle/vehicle_description.hpp"
 
@@ -19,7 +20,7 @@ constexpr int kResetSteps = 10000;          // back to the start every 10 s of s
 
 PlantModel firefly() {
   const vehicle::VehicleDescription d = vehicle::load_vehicle_file(
-      std::string(MAVSTACK_SOURCE_DIR) + "/deploy/vehicles/firefly.yaml");
+      paths::data_file("vehicles/firefly.yaml"));
   std::vector<vehicle::RotorDescription> rotors;
   for (int i = 0; i < 6; ++i) {  // hexa_x, spins +1 -1 ... (see RotorSpec)
     const double angle = (30.0 + 60.0 * i) * EIGEN_PI / 180.0;

@@ -4,6 +4,7 @@
 
 #include "mavstack/allocation/allocation_setup.hpp"
 #include "mavstack/allocation/geometry_registry.hpp"
+#include "mavstack/common/paths.hpp"
 #include "plant_conversions.hpp"
 
 namespace mavstack::sim {
@@ -13,7 +14,7 @@ namespace {
 TEST(PlantConversions, RotorsComeFromTheAllocatorsGeometry) {
   allocation::GeometryRegistry registry;
   allocation::register_builtin_geometries(registry);
-  const auto setup = allocation::load_allocation_file(MAVSTACK_SOURCE_DIR "/deploy/vehicles/firefly.yaml", &registry);
+  const auto setup = allocation::load_allocation_file(paths::data_file("vehicles/firefly.yaml"), &registry);
   const auto rotors = rotors_from_geometry(*setup.geometry, setup.vehicle);
   ASSERT_EQ(rotors.size(), 6u);
   const double yaw_row[6] = {-1, 1, -1, 1, -1, 1};

@@ -34,7 +34,7 @@ void expect_error(const std::string& text, const std::string& key_path,
 
 // The shipped default.yaml spells out the struct defaults, and it is the paper's test setup.
 TEST(SimConfig, DefaultFileEqualsStructDefaults) {
-  const SimConfig file = load_sim_file(test::source_path("deploy/sim/default.yaml"));
+  const SimConfig file = load_sim_file(test::deploy_path("sim/default.yaml"));
   const SimConfig code;
   EXPECT_EQ(file.seed, code.seed);
   EXPECT_EQ(file.step_s, code.step_s);
@@ -60,7 +60,7 @@ TEST(SimConfig, DefaultFileEqualsStructDefaults) {
 // Every shipped sim config loads and builds a plant (so deploy/sim never rots).
 TEST(SimConfig, EveryShippedFileLoads) {
   int files = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(test::source_path("deploy/sim"))) {
+  for (const auto& entry : std::filesystem::directory_iterator(test::deploy_path("sim"))) {
     if (entry.path().extension() != ".yaml") {
       continue;
     }

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "mavstack/common/paths.hpp"
 #include "mavstack/sim/plant.hpp"
 #include "mavstack/sim/plant_model.hpp"
 #include "mavstack/sim/sim_config.hpp"
@@ -18,8 +19,8 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr int kHexaRotors = 6;
 constexpr double kFireFlyArm = 0.215;  // m, as in deploy/vehicles/firefly.yaml
 
-inline std::string source_path(const std::string& relative) {
-  return std::string(MAVSTACK_SOURCE_DIR) + "/" + relative;
+inline std::string deploy_path(const std::string& relative) {
+  return paths::data_file(relative);
 }
 
 /// hexa_x of PAPER-NOTES eq. 15: rotor i (1-based) at 30 + (i-1) 60 deg from x_B, CCW seen from
@@ -36,7 +37,7 @@ inline std::vector<vehicle::RotorDescription> hexa_x_rotors(double arm_m) {
 
 inline PlantModel firefly_model() {
   const vehicle::VehicleDescription d =
-      vehicle::load_vehicle_file(source_path("deploy/vehicles/firefly.yaml"));
+      vehicle::load_vehicle_file(deploy_path("vehicles/firefly.yaml"));
   return make_plant_model(d, hexa_x_rotors(d.arm_length_m));
 }
 

@@ -10,6 +10,7 @@
 
 #include "mavstack/allocation/allocation_setup.hpp"
 #include "mavstack/allocation/geometry_registry.hpp"
+#include "mavstack/common/paths.hpp"
 #include "mavstack/config/config_node.hpp"
 #include "mavstack/dds/endpoint.hpp"
 #include "mavstack/msg/control.h"
@@ -318,7 +319,7 @@ TEST(ControlNodes, RateControllerCommandTriggerWaitsForStepZerosSampleAndRepeats
 // runtime failure set takes rotor 1 out (speed 0) and removes yaw from the attainable axes.
 TEST(ControlNodes, AllocatorAllocatesAndAppliesRuntimeRotorFailure) {
   constexpr int kDomain = 68;
-  const std::string vehicle = std::string(MAVSTACK_SOURCE_DIR) + "/deploy/vehicles/firefly.yaml";
+  const std::string vehicle = paths::data_file("vehicles/firefly.yaml");
   HostedProcess node("process: {name: al, domain_id: 68}\n"
                      "components: [{name: al, type: allocator, config: {vehicle: " + vehicle + "}}]\n");
   dds::Participant p = participant_on(kDomain);

@@ -12,6 +12,7 @@
 #include "mavstack/allocation/allocation_setup.hpp"
 #include "mavstack/allocation/geometry_registry.hpp"
 #include "mavstack/common/latency_stats.hpp"
+#include "mavstack/common/paths.hpp"
 #include "mavstack/config/config_node.hpp"
 #include "mavstack/dds/endpoint.hpp"
 #include "mavstack/msg/control.h"
@@ -23,8 +24,8 @@
 
 namespace mavstack {
 namespace {
-const std::string kVehicle = std::string(MAVSTACK_SOURCE_DIR) + "/deploy/vehicles/firefly.yaml";
-const std::string kSim = std::string(MAVSTACK_SOURCE_DIR) + "/deploy/sim/default.yaml";
+const std::string kVehicle = paths::data_file("vehicles/firefly.yaml");
+const std::string kSim = paths::data_file("sim/default.yaml");
 
 std::uint64_t counter(const runtime::ProcessResult& r, const std::string& name) {
   for (const auto& [k, v] : r.components.at(0).health.counters) {

@@ -12,6 +12,7 @@
 
 #include "mavstack/allocation/allocation_setup.hpp"
 #include "mavstack/allocation/geometry_registry.hpp"
+#include "mavstack/common/paths.hpp"
 #include "mavstack/config/config_node.hpp"
 #include "mavstack/dds/endpoint.hpp"
 #include "mavstack/msg/control.h"
@@ -25,7 +26,7 @@
 
 namespace mavstack {
 namespace {
-const std::string kVehicle = std::string(MAVSTACK_SOURCE_DIR) + "/deploy/vehicles/firefly.yaml";
+const std::string kVehicle = paths::data_file("vehicles/firefly.yaml");
 
 TEST(SysidNode, IdentifiesKFromStreamedExcitation) {
   const std::string out = (std::filesystem::temp_directory_path() / "mavstack_sysid_node_test.yaml").string();
@@ -47,7 +48,7 @@ TEST(SysidNode, IdentifiesKFromStreamedExcitation) {
   allocation::register_builtin_geometries(registry);
   const allocation::AllocationSetup setup = allocation::load_allocation_file(kVehicle, &registry);
   sysid::ExcitationScenario scenario =
-      sysid::load_excitation_file(std::string(MAVSTACK_SOURCE_DIR) + "/deploy/scenarios/excitation.yaml");
+      sysid::load_excitation_file(paths::data_file("scenarios/excitation.yaml"));
   scenario.vehicle_file = kVehicle;
   const sim::SimConfig sim_config = scenario.sim_file.empty() ? sim::SimConfig{} : sim::load_sim_file(scenario.sim_file);
   int step = 0;
@@ -82,7 +83,7 @@ TEST(SysidNode, IdentifiesKFromStreamedExcitation) {
 // fallback commands, commands pass unchanged; stamps are kept.
 TEST(ExcitationNode, AddsTheExcitationInsideThePhaseOnly) {
   constexpr int kDomain = 107;
-  const std::string exc = std::string(MAVSTACK_SOURCE_DIR) + "/deploy/scenarios/excitation.yaml";
+  const std::string exc = paths::data_file("scenarios/excitation.yaml");
   test::HostedProcess host("process: {name: exc, domain_id: 107}\ncomponents:\n  - {name: excitation, type: excitation,"
                            " config: {excitation_file: " + exc + ", phase: excitation, output_suffix: /excited}}\n");
   dds::ParticipantOptions o;

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "mavstack/allocation/allocation_setup.hpp"
+#include "mavstack/common/paths.hpp"
 
 namespace mavstack::allocation::bench {
 
@@ -24,7 +25,7 @@ inline Allocator firefly_allocator(bool rotor_1_failed) {
   GeometryRegistry registry;
   register_builtin_geometries(registry);
   const AllocationSetup setup = load_allocation_file(
-      std::string(MAVSTACK_SOURCE_DIR) + "/deploy/vehicles/firefly.yaml", &registry);
+      paths::data_file("vehicles/firefly.yaml"), &registry);
   Allocator allocator = make_allocator(setup);
   if (rotor_1_failed) {
     allocator.set_failed_rotors({true, false, false, false, false, false});

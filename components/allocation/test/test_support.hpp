@@ -3,11 +3,12 @@
 #include <string>
 
 #include "mavstack/allocation/allocation_setup.hpp"
+#include "mavstack/common/paths.hpp"
 #include "mavstack/config/config_node.hpp"
 
 namespace mavstack::allocation::test {
 
-const std::string kVehiclesDir = std::string(MAVSTACK_SOURCE_DIR) + "/deploy/vehicles";
+const std::string kVehiclesDir = paths::data_file("vehicles");
 
 // A physical-form vehicle with FireFly constants and the given allocation section (its lines
 // indented by two spaces). "allocation:" is line 12, so its first key is on line 13, column 3.

@@ -9,7 +9,7 @@ if(MAVSTACK_BUILD_TESTS)
   add_executable(vehicle_test test/vehicle_description_test.cpp)
   # The test builds ConfigNodes itself and catches ConfigError, so it links config directly.
   target_link_libraries(vehicle_test PRIVATE mavstack::vehicle mavstack::config GTest::gtest_main)
-  # Where the shipped deploy/vehicles/*.yaml files are.
-  target_compile_definitions(vehicle_test PRIVATE MAVSTACK_SOURCE_DIR="${MAVSTACK_SOURCE_DIR}")
+  # paths::data_file() finds the shipped deploy/vehicles/*.yaml files.
+  target_link_libraries(vehicle_test PRIVATE mavstack::common)
   gtest_discover_tests(vehicle_test)
 endif()

@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "mavstack/common/paths.hpp"
 #include "mavstack/config/config_node.hpp"
 #include "mavstack/config/config_test_support.hpp"
 #include "mavstack/estimation/ekf.hpp"
@@ -23,7 +24,7 @@ ConfigError error_of(const std::string& doc) {
 
 // The shipped file loads, equals the defaults, and builds a filter.
 TEST(EkfConfig, ShippedFileMatchesDefaults) {
-  const EkfConfig c = load_ekf_file(std::string(MAVSTACK_SOURCE_DIR) + "/deploy/estimation/ekf.yaml");
+  const EkfConfig c = load_ekf_file(paths::data_file("estimation/ekf.yaml"));
   const EkfConfig d;
   EXPECT_EQ(c.gravity_m_s2, d.gravity_m_s2);
   EXPECT_EQ(c.imu.gyro_noise_density, d.imu.gyro_noise_density);

@@ -15,6 +15,7 @@
 
 #include "mavstack/allocation/allocation_setup.hpp"
 #include "mavstack/allocation/geometry_registry.hpp"
+#include "mavstack/common/paths.hpp"
 #include "mavstack/position_control/inversion_controller.hpp"
 #include "mavstack/rate_control/command_watchdog.hpp"
 #include "mavstack/rate_control/rate_controller.hpp"
@@ -81,7 +82,7 @@ struct Loop {
     allocation::GeometryRegistry registry;
     allocation::register_builtin_geometries(registry);
     return allocation::make_allocator(
-        allocation::load_allocation_file(MAVSTACK_SOURCE_DIR "/deploy/vehicles/firefly.yaml", &registry));
+        allocation::load_allocation_file(paths::data_file("vehicles/firefly.yaml"), &registry));
   }();
   std::uint64_t start_ns{1'000'000'000};
   std::uint64_t stamp_ns{1'000'000'000};

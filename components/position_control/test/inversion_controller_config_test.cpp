@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "mavstack/common/paths.hpp"
 #include "mavstack/config/config_node.hpp"
 #include "mavstack/config/config_test_support.hpp"
 #include "mavstack/position_control/inversion_controller.hpp"
@@ -35,7 +36,7 @@ TEST(InversionControllerConfig, EmptyMapKeepsDefaults) {
 // The shipped file loads, builds a controller, and says what the struct says ("shown with its default").
 TEST(InversionControllerConfig, ShippedFileMatchesDefaults) {
   const InversionControllerConfig c = load_inversion_controller_config(
-      ConfigNode::load_file(std::string(MAVSTACK_SOURCE_DIR) + "/deploy/control/position_control.yaml"));
+      ConfigNode::load_file(paths::data_file("control/position_control.yaml")));
   const InversionControllerConfig d;
   EXPECT_EQ(c.poles_xy, d.poles_xy);
   EXPECT_EQ(c.poles_z, d.poles_z);

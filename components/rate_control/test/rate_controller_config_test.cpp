@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "mavstack/common/paths.hpp"
 #include "mavstack/config/config_node.hpp"
 #include "mavstack/config/config_test_support.hpp"
 #include "mavstack/rate_control/rate_controller.hpp"
@@ -23,7 +24,7 @@ ConfigError error_of(const std::string& doc) { return config::config_error_of(&l
 // The shipped file loads and equals the documented defaults.
 TEST(RateControllerConfig, ShippedFileMatchesDefaults) {
   const RateControllerConfig c = load_rate_controller_config(
-      ConfigNode::load_file(std::string(MAVSTACK_SOURCE_DIR) + "/deploy/control/rate_control.yaml"));
+      ConfigNode::load_file(paths::data_file("control/rate_control.yaml")));
   const RateControllerConfig d;
   EXPECT_EQ(c.k_w, d.k_w);
   EXPECT_EQ(c.command_timeout_s, d.command_timeout_s);

@@ -1,17 +1,18 @@
 // Strict loading of the estimator options and the shipped deploy files.
 #include <gtest/gtest.h>
 
+#include "mavstack/common/paths.hpp"
 #include "mavstack/config/config_node.hpp"
 #include "mavstack/sysid/sysid_config.hpp"
 
 namespace mavstack::sysid {
 namespace {
 
-std::string source_path(const std::string& relative) { return std::string(MAVSTACK_SOURCE_DIR) + "/" + relative; }
+std::string deploy_path(const std::string& relative) { return paths::data_file(relative); }
 
 // The shipped file's options are the documented defaults.
 TEST(SysidConfig, ShippedOptionsAreTheDefaults) {
-  const auto root = config::ConfigNode::load_file(source_path("deploy/sysid/sysid.yaml"));
+  const auto root = config::ConfigNode::load_file(deploy_path("sysid/sysid.yaml"));
   const SysidOptions o = load_sysid_options(root.child("options"));
   const SysidOptions d;
   EXPECT_EQ(o.rest_duration_s, d.rest_duration_s);

@@ -10,6 +10,7 @@
 
 #include "mavstack/allocation/allocation_setup.hpp"
 #include "mavstack/allocation/geometry_registry.hpp"
+#include "mavstack/common/paths.hpp"
 #include "mavstack/config/config_node.hpp"
 #include "mavstack/position_control/inversion_controller.hpp"
 #include "mavstack/rate_control/rate_controller.hpp"
@@ -31,7 +32,7 @@ const char* const kNames[4] = {"k_wx", "k_wy", "k_wz", "k_T"};
 const Eigen::Vector3d kGyroBias(0.01, -0.02, 0.015);  // rad/s
 const Eigen::Vector3d kAccelBias(0.05, -0.05, 0.1);   // m/s^2
 
-std::string source_path(const std::string& relative) { return std::string(MAVSTACK_SOURCE_DIR) + "/" + relative; }
+std::string deploy_path(const std::string& relative) { return paths::data_file(relative); }
 
 struct Identified {
   SysidResult result;
@@ -47,7 +48,7 @@ struct Identified {
 const Identified& identified() {
   static const std::unique_ptr<Identified> run = [] {
     auto r = std::make_unique<Identified>();
-    const ExcitationScenario scenario = load_excitation_file(source_path("deploy/scenarios/excitation.yaml"));
+    const ExcitationScenario scenario = load_excitation_file(deploy_path("scenarios/excitation.yaml"));
     allocation::GeometryRegistry registry;
     allocation::register_builtin_geometries(registry);
     r->setup = allocation::load_allocation_file(scenario.vehicle_file, &registry);
@@ -78,7 +79,7 @@ const Identified& identified() {
 // The shipped excitation flies what the paper describes (about +-2 rad/s roll and pitch, a thrust
 // sine) within 30 s, airborne and near its hover point, without saturating the rotors.
 TEST(SysidFlight, ExcitationIsBoundedAndReachesTheRates) {
-  const ExcitationScenario scenario = load_excitation_file(source_path("deploy/scenarios/excitation.yaml"));
+  const ExcitationScenario scenario = load_excitation_file(deploy_path("scenarios/excitation.yaml"));
   EXPECT_LE(scenario.duration_s, kMaxFlight_s);
   const Identified& run = identified();
   EXPECT_FALSE(run.stats.touched_ground);
@@ -214,7 +215,7 @@ double fast_trajectory_rms(const vehicle::VehicleDescription& vehicle, const all
 TEST(SysidFlight, IdentifiedKTracksFastTrajectoryLikeTheTrueParameters) {
   const Identified& run = identified();
   const trajectory::TrajectoryRequest request = trajectory::load_trajectory_request(
-      config::ConfigNode::load_file(source_path("deploy/trajectories/fast_3d.yaml")));
+      config::ConfigNode::load_file(deploy_path("trajectories/fast_3d.yaml")));
   const trajectory::PlanOutcome plan = trajectory::plan_trajectory(request, trajectory::TrajectoryServiceConfig{});
   ASSERT_TRUE(plan.plan.has_value()) << plan.rejection->message();
   const sim::PlantModel model = plant_model(run.setup.vehicle, *run.setup.geometry);

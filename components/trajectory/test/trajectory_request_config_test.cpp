@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "mavstack/common/paths.hpp"
 #include "mavstack/config/config_node.hpp"
 
 namespace mavstack::trajectory {
@@ -94,7 +95,7 @@ TEST(LoadTrajectoryServiceConfig, ReadsAndValidates) {
 // Every shipped request under deploy/trajectories/ loads and plans.
 TEST(DeployTrajectories, EveryFileLoadsAndPlans) {
   int files = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(std::string(MAVSTACK_SOURCE_DIR) + "/deploy/trajectories")) {
+  for (const auto& entry : std::filesystem::directory_iterator(paths::data_file("trajectories"))) {
     if (entry.path().extension() != ".yaml") continue;
     ++files;
     const TrajectoryRequest r = load_trajectory_request(ConfigNode::load_file(entry.path().string()));

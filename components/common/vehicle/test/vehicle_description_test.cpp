@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "mavstack/common/paths.hpp"
 #include "mavstack/config/config_node.hpp"
 
 namespace mavstack::vehicle {
@@ -19,7 +20,7 @@ using config::ConfigNode;
 
 constexpr const char* kName = "v.yaml";
 constexpr double kPi = 3.14159265358979323846;
-const std::string kVehiclesDir = std::string(MAVSTACK_SOURCE_DIR) + "/deploy/vehicles";
+const std::string kVehiclesDir = paths::data_file("vehicles");
 
 // Line numbers in the tests below refer to these documents (line 1 is "name: ..."). In the
 // rotor lines "    - {" is 7 characters, so "position" starts at column 8 and its '[' at 18.
