@@ -10,7 +10,7 @@ endif()
 # Table of the idlc descriptors, regenerated whenever the IDL changes.
 set(cyclone_gen ${CMAKE_BINARY_DIR}/idl/gen_cyclone)
 set(descriptors ${CMAKE_CURRENT_BINARY_DIR}/gen/cyclone_descriptors.c)
-file(GLOB idl_sources CONFIGURE_DEPENDS ${MAVSTACK_SOURCE_DIR}/idl/mavstack/msg/*.idl)
+file(GLOB idl_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/idl/mavstack/msg/*.idl)
 add_custom_command(
   OUTPUT ${descriptors}
   COMMAND ${CMAKE_COMMAND} -DGEN_DIR=${cyclone_gen} -DOUT=${descriptors}

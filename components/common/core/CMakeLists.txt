@@ -8,7 +8,7 @@ target_compile_definitions(mavstack_common PRIVATE MAVSTACK_LIBDIR_TO_DATADIR="$
                                                    MAVSTACK_BINDIR_TO_DATADIR="${MAVSTACK_BINDIR_TO_DATADIR}")
 
 if(MAVSTACK_BUILD_TESTS)
-  add_executable(common_test test/common_test.cpp)
+  add_executable(common_test test/common_test.cpp test/paths_test.cpp)
   target_link_libraries(common_test PRIVATE mavstack::common GTest::gtest_main)
   gtest_discover_tests(common_test)
 endif()
