@@ -89,7 +89,7 @@ void GeometryRegistry::load_library(const std::string& path) {
   if (std::find(libraries_.begin(), libraries_.end(), key) != libraries_.end()) {
     return;
   }
-  // RTLD_LOCAL: two plugins may carry their own copies of mavstack's static libraries.
+  // RTLD_LOCAL: one plugin's symbols do not resolve another's (both use the host's shared SDK libraries).
   void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (handle == nullptr) {
     throw std::runtime_error("cannot load geometry library '" + path + "': " + dl_error());
