@@ -22,8 +22,15 @@ mv "$work/stage" "$work/mavstack"
 prefix=$work/mavstack share=$work/mavstack/share/mavstack mav=$work/mavstack/bin/mav
 [[ -x $mav && -f $share/qos/mavstack_profiles.xml && -f $share/processes/sim_truth_composed.yaml ]] \
   || fail "the prefix lacks bin/mav or share/mavstack"
-# The installed mav loads the installed SDK libraries, not the build tree's.
+# The installed mav loads the installed SDK libraries, not the build tree's, and none of them has a path of
+# the source or build tree compiled in (debug information aside: it is not read at run time).
 if ldd "$mav" | grep libmavstack_ | grep -v " => $prefix/"; then fail "mav links libraries outside $prefix"; fi
+source_dir=$(cd "$plugins/../.." && pwd)
+for f in "$mav" "$prefix"/lib/libmavstack_*.so.*.*.*; do
+  if readelf -p .rodata "$f" | grep -F -e "$source_dir" -e "$(cd "$build" && pwd)"; then
+    fail "$f has a path of the source or build tree in its read-only data"
+  fi
+done
 
 for example in geometry component; do
   cmake -S "$plugins/out_of_tree_$example" -B "$work/$example-build" -DCMAKE_PREFIX_PATH="$prefix" \
