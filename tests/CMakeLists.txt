@@ -16,7 +16,7 @@ endfunction()
 config_error_test(unknown_component_type run unknown_component_type.yaml
   "5:11: components[0].type: unknown component type 'demo_sourse' (known: demo_source, latency_monitor, ...")
 config_error_test(unknown_key run unknown_key.yaml
-  "3:3: process: unknown key 'duraton_s' (known: name, domain_id, participant_profile, qos_file, duration_s, status_period_s, realtime_priority, cpus, clock, lockstep)")
+  "3:3: process: unknown key 'duraton_s' (known: name, domain_id, participant_profile, qos_file, duration_s, status_period_s, realtime_priority, cpus, clock, lockstep, plugins)")
 config_error_test(cpus run cpus.yaml "3:9: process.cpus: CPU -1 is not a CPU number")
 config_error_test(realtime_priority run realtime_priority.yaml
   "3:22: process.realtime_priority: must be in 0..99 (0: normal scheduling, 1..99: SCHED_FIFO priority)")
@@ -33,6 +33,15 @@ config_error_test(negative_mass check negative_mass.yaml "2:7: mass: must be > 0
 config_error_test(config_overlay_value run estimator_overlay.yaml "7:30: ordered_inputs: expected true or false, got 'maybe'")
 config_error_test(config_overlay_key run estimator_overlay_key.yaml
   "7:25: unknown key 'gate_chi3' (known: gravity, imu, pose, init, calibration, buffer_duration, imu_rate_hz, max_imu_gap, future_tolerance, gate_chi2, max_consecutive_rejections, pose_timeout, ordered_inputs)")
+# Component plugins: a library that does not load, one that lacks the entry point (found through
+# MAVSTACK_PLUGIN_PATH), both at their entry of process.plugins.
+config_error_test(missing_plugin run missing_plugin.yaml
+  "3:13: process.plugins[0]: cannot load component library '${bad}/libno_such_component.so': ...")
+add_test(NAME config_error.plugin_without_entry_point
+  COMMAND ${expect} 2 "${bad}/plugin_without_entry_point.yaml:3:13: process.plugins[0]: component library '$<TARGET_FILE:runtime_test_no_entry_point_plugin>' does not export mavstack_register_components: ..."
+          -- ${mav} run ${bad}/plugin_without_entry_point.yaml)
+set_tests_properties(config_error.plugin_without_entry_point PROPERTIES
+  ENVIRONMENT MAVSTACK_PLUGIN_PATH=$<TARGET_FILE_DIR:runtime_test_no_entry_point_plugin>)
 add_test(NAME config_error.missing_file
   COMMAND ${expect} 2 "${bad}/no_such_file.yaml: cannot open file: No such file or directory" -- ${mav} run ${bad}/no_such_file.yaml)
 
@@ -111,16 +120,15 @@ add_subdirectory(plugins)
 # Control nodes over DDS answer exactly what their cores compute.
 add_executable(control_nodes_test control/control_nodes_test.cpp)
 target_link_libraries(control_nodes_test PRIVATE mavstack::builtin mavstack::runtime mavstack::dds mavstack::config
-  mavstack::position_control mavstack::rate_control mavstack::allocation mavstack::trajectory_msg GTest::gtest_main)
-target_compile_definitions(control_nodes_test PRIVATE MAVSTACK_SOURCE_DIR="${MAVSTACK_SOURCE_DIR}")
+  mavstack::position_control mavstack::rate_control mavstack::allocation mavstack::trajectory_msg mavstack::common
+  GTest::gtest_main)
 gtest_discover_tests(control_nodes_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
 
 # Lockstep without an outer loop: the rate loop's fallback answers the plant's final call, for retries 0..3.
 add_executable(lockstep_fallback_test control/lockstep_fallback_test.cpp)
 target_link_libraries(lockstep_fallback_test PRIVATE mavstack::builtin mavstack::runtime mavstack::dds mavstack::config
-  mavstack::rate_control GTest::gtest_main)
+  mavstack::rate_control mavstack::common GTest::gtest_main)
 target_include_directories(lockstep_fallback_test PRIVATE support)
-target_compile_definitions(lockstep_fallback_test PRIVATE MAVSTACK_SOURCE_DIR="${MAVSTACK_SOURCE_DIR}")
 gtest_discover_tests(lockstep_fallback_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
 
 # The trajectory service over DDS: accepted requests published as planned, bad ones rejected with a reason.
@@ -133,7 +141,6 @@ gtest_discover_tests(trajectory_service_test DISCOVERY_TIMEOUT 30 PROPERTIES TIM
 add_executable(plant_node_test sim/plant_node_test.cpp)
 target_link_libraries(plant_node_test PRIVATE mavstack::builtin mavstack::runtime mavstack::dds mavstack::config
   mavstack::sim mavstack_sim_conversions mavstack::allocation mavstack::common GTest::gtest_main)
-target_compile_definitions(plant_node_test PRIVATE MAVSTACK_SOURCE_DIR="${MAVSTACK_SOURCE_DIR}")
 gtest_discover_tests(plant_node_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
 
 # mav launch: deployment start order, failures named, restart, signals, --host, config errors.
@@ -255,8 +262,8 @@ set_tests_properties(sysid_stack_excitation PROPERTIES TIMEOUT 300 RUN_SERIAL TR
 # The live sysid component over DDS.
 add_executable(sysid_node_test sysid/sysid_node_test.cpp)
 target_link_libraries(sysid_node_test PRIVATE mavstack::builtin mavstack::runtime mavstack::dds mavstack::config
-  mavstack::sysid_excitation mavstack_sim_conversions mavstack::allocation mavstack::vehicle GTest::gtest_main)
-target_compile_definitions(sysid_node_test PRIVATE MAVSTACK_SOURCE_DIR="${MAVSTACK_SOURCE_DIR}")
+  mavstack::sysid_excitation mavstack_sim_conversions mavstack::allocation mavstack::vehicle mavstack::common
+  GTest::gtest_main)
 gtest_discover_tests(sysid_node_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 180)
 
 # DDS tests that host a process spec on a thread (support/hosted_process.hpp).

@@ -10,7 +10,7 @@ endif()
 # Table of the idlc descriptors, regenerated whenever the IDL changes.
 set(cyclone_gen ${CMAKE_BINARY_DIR}/idl/gen_cyclone)
 set(descriptors ${CMAKE_CURRENT_BINARY_DIR}/gen/cyclone_descriptors.c)
-file(GLOB idl_sources CONFIGURE_DEPENDS ${MAVSTACK_SOURCE_DIR}/idl/mavstack/msg/*.idl)
+file(GLOB idl_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/idl/mavstack/msg/*.idl)
 add_custom_command(
   OUTPUT ${descriptors}
   COMMAND ${CMAKE_COMMAND} -DGEN_DIR=${cyclone_gen} -DOUT=${descriptors}
@@ -28,8 +28,8 @@ target_include_directories(mavstack_recorder PUBLIC include)
 target_include_directories(mavstack_recorder SYSTEM PRIVATE ${cyclone_gen}
   $<TARGET_PROPERTY:CycloneDDS::ddsc,INTERFACE_INCLUDE_DIRECTORIES>)
 target_link_libraries(mavstack_recorder PUBLIC mavstack::mcap PRIVATE mavstack_idl_cyclone CycloneDDS::ddsc
-                                                                        mavstack::dds mavstack::idl Threads::Threads)
-target_compile_definitions(mavstack_recorder PRIVATE MAVSTACK_SOURCE_DIR="${MAVSTACK_SOURCE_DIR}")
+                                                                        mavstack::dds mavstack::idl mavstack::common
+                                                                        Threads::Threads)
 
 if(MAVSTACK_BUILD_TESTS)
   add_executable(mcap_writer_test test/mcap_writer_test.cpp)

@@ -9,13 +9,14 @@
 
 #include "dds_test_util.hpp"
 #include "hosted_process.hpp"
+#include "mavstack/common/paths.hpp"
 #include "mavstack/dds/endpoint.hpp"
 #include "mavstack/msg/control.h"
 #include "mavstack/rate_control/rate_controller_config.hpp"
 
 namespace mavstack {
 namespace {
-const std::string kDeploy = std::string(MAVSTACK_SOURCE_DIR) + "/deploy";
+const std::string kDeploy = paths::data_dir();
 
 std::uint64_t counter(const runtime::ProcessResult& r, const std::string& component, const std::string& name) {
   for (const auto& c : r.components) {

@@ -13,6 +13,7 @@
 #include "mavstack/allocation/geometry_registry.hpp"
 #include "mavstack/builtin/builtin.hpp"
 #include "mavstack/common/latency_stats.hpp"
+#include "mavstack/common/paths.hpp"
 #include "mavstack/config/config_node.hpp"
 #include "mavstack/dds/endpoint.hpp"
 #include "mavstack/msg/control.h"
@@ -25,8 +26,8 @@
 
 namespace mavstack {
 namespace {
-const std::string kVehicle = std::string(MAVSTACK_SOURCE_DIR) + "/deploy/vehicles/firefly.yaml";
-const std::string kSim = std::string(MAVSTACK_SOURCE_DIR) + "/deploy/sim/default.yaml";
+const std::string kVehicle = paths::data_file("vehicles/firefly.yaml");
+const std::string kSim = paths::data_file("sim/default.yaml");
 constexpr double kTimeoutS = 15.0;        // discovery, and a sample on its way, take far less
 constexpr double kNoStartWindowS = 1.0;   // time given to a plant that wrongly starts
 

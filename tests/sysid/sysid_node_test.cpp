@@ -12,6 +12,7 @@
 
 #include "mavstack/allocation/allocation_setup.hpp"
 #include "mavstack/allocation/geometry_registry.hpp"
+#include "mavstack/common/paths.hpp"
 #include "mavstack/config/config_node.hpp"
 #include "mavstack/dds/endpoint.hpp"
 #include "mavstack/msg/control.h"
@@ -26,7 +27,7 @@
 
 namespace mavstack {
 namespace {
-const std::string kVehicle = std::string(MAVSTACK_SOURCE_DIR) + "/deploy/vehicles/firefly.yaml";
+const std::string kVehicle = paths::data_file("vehicles/firefly.yaml");
 constexpr double kMatchTimeoutS = 15.0;
 constexpr double kStreamTimeoutS = 5.0;  // a sample sent reaches the reader well within this
 
@@ -57,7 +58,7 @@ TEST(SysidNode, IdentifiesKFromStreamedExcitation) {
   allocation::register_builtin_geometries(registry);
   const allocation::AllocationSetup setup = allocation::load_allocation_file(kVehicle, &registry);
   sysid::ExcitationScenario scenario =
-      sysid::load_excitation_file(std::string(MAVSTACK_SOURCE_DIR) + "/deploy/scenarios/excitation.yaml");
+      sysid::load_excitation_file(paths::data_file("scenarios/excitation.yaml"));
   scenario.vehicle_file = kVehicle;
   const sim::SimConfig sim_config = scenario.sim_file.empty() ? sim::SimConfig{} : sim::load_sim_file(scenario.sim_file);
   int step = 0;
@@ -96,7 +97,7 @@ TEST(SysidNode, IdentifiesKFromStreamedExcitation) {
 // fallback commands, commands pass unchanged; stamps are kept.
 TEST(ExcitationNode, AddsTheExcitationInsideThePhaseOnly) {
   constexpr int kDomain = 107;
-  const std::string exc = std::string(MAVSTACK_SOURCE_DIR) + "/deploy/scenarios/excitation.yaml";
+  const std::string exc = paths::data_file("scenarios/excitation.yaml");
   test::HostedProcess host("process: {name: exc, domain_id: 107}\ncomponents:\n  - {name: excitation, type: excitation,"
                            " config: {excitation_file: " + exc + ", phase: excitation, output_suffix: /excited}}\n");
   dds::ParticipantOptions o;

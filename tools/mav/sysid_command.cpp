@@ -9,6 +9,7 @@
 
 #include "mavstack/allocation/allocation_setup.hpp"
 #include "mavstack/allocation/geometry_registry.hpp"
+#include "mavstack/common/paths.hpp"
 #include "mavstack/msg/sensors.h"
 #include "mavstack/msg/type_table.hpp"
 #include "mavstack/recorder/mcap_writer.hpp"
@@ -132,7 +133,7 @@ int identify_recording(const std::string& file, const RecordingOptions& o, std::
 }
 
 int run_sysid(const std::vector<std::string>& args) {
-  std::string vehicle_file, scenario_file = std::string(MAVSTACK_SOURCE_DIR) + "/deploy/scenarios/excitation.yaml";
+  std::string vehicle_file, scenario_file;  // default: the shipped excitation
   std::string seconds, seed, csv, output, record_samples;
   bool simulate = false;
   RecordingOptions o;
@@ -175,6 +176,7 @@ int run_sysid(const std::vector<std::string>& args) {
   if (!positional.empty()) return usage("unexpected argument '" + positional[0] + "'");
   if (!recording_only.empty()) return usage("unexpected argument '" + recording_only[0] + "'");
 
+  if (scenario_file.empty()) scenario_file = mavstack::paths::data_file("scenarios/excitation.yaml");
   sysid::ExcitationScenario scenario = sysid::load_excitation_file(scenario_file);
   scenario.vehicle_file = vehicle_file;
   if (!seconds.empty()) {

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "mavstack/common/log.hpp"
+#include "mavstack/common/paths.hpp"
 #include "participant_impl.hpp"
 
 namespace mavstack::dds {
@@ -18,8 +19,7 @@ bool file_exists(const std::string& path) { return std::ifstream(path).good(); }
 
 std::string default_qos_file() {
   if (const char* env = std::getenv("MAVSTACK_QOS_FILE"); env != nullptr && *env != '\0') return env;
-  if (file_exists(MAVSTACK_SOURCE_QOS_FILE)) return MAVSTACK_SOURCE_QOS_FILE;
-  return MAVSTACK_INSTALLED_QOS_FILE;
+  return paths::data_file("qos/mavstack_profiles.xml");
 }
 
 int default_domain_id() {
