@@ -8,6 +8,8 @@ packages=(
   libfastrtps-dev libfastcdr-dev fastddsgen        # Fast DDS 2.9 and its IDL generator
   cyclonedds-dev cyclonedds-tools                  # Cyclone DDS 0.10 (idlc; recorder, interop tests)
   libeigen3-dev libyaml-cpp-dev
+  libzstd-dev liblz4-dev                           # the recorder's compressed MCAP chunks
+  zstd lz4                                         # their CLIs: tests/support/mcap_messages.py decompresses with them
   libgtest-dev libgmock-dev libbenchmark-dev
   iproute2                                         # ip netns for the network tests
   python3                                          # checkers of some CLI tests

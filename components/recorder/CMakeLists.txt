@@ -1,7 +1,11 @@
 # Recorder: MCAP writer (pure C++) and a Cyclone DDS participant that records the stack's topics with it.
-add_library(mavstack_mcap src/mcap_writer.cpp src/mcap_reader.cpp)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)  # Debian: libzstd-dev
+pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)    # Debian: liblz4-dev
+add_library(mavstack_mcap src/mcap_writer.cpp src/mcap_reader.cpp src/mcap_compression.cpp)
 add_library(mavstack::mcap ALIAS mavstack_mcap)
 target_include_directories(mavstack_mcap PUBLIC include)
+target_link_libraries(mavstack_mcap PRIVATE PkgConfig::ZSTD PkgConfig::LZ4)
 
 find_package(CycloneDDS REQUIRED)
 if(NOT TARGET mavstack_idl_cyclone)
@@ -33,6 +37,6 @@ target_compile_definitions(mavstack_recorder PRIVATE MAVSTACK_SOURCE_DIR="${MAVS
 
 if(MAVSTACK_BUILD_TESTS)
   add_executable(mcap_writer_test test/mcap_writer_test.cpp)
-  target_link_libraries(mcap_writer_test PRIVATE mavstack::mcap GTest::gtest_main)
+  target_link_libraries(mcap_writer_test PRIVATE mavstack::mcap PkgConfig::ZSTD PkgConfig::LZ4 GTest::gtest_main)
   gtest_discover_tests(mcap_writer_test)
 endif()

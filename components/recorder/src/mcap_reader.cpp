@@ -6,6 +6,8 @@
 #include <map>
 #include <stdexcept>
 
+#include "mcap_compression.hpp"
+
 namespace mavstack::recorder {
 namespace {
 constexpr char kMagic[] = "\x89MCAP0\r\n";
@@ -71,12 +73,19 @@ bool read_records(const std::uint8_t* p, const std::uint8_t* end, State* st,
     } else if (op == kChunk) {
       c.get<std::uint64_t>();  // message start time
       c.get<std::uint64_t>();  // message end time
-      c.get<std::uint64_t>();  // uncompressed size
+      const auto uncompressed_size = c.get<std::uint64_t>();
       c.get<std::uint32_t>();  // uncompressed crc
-      if (!c.str().empty()) throw std::runtime_error("compressed MCAP chunks are not supported");
+      const std::string compression = c.str();
       const auto n = c.get<std::uint64_t>();
       if (static_cast<std::uint64_t>(c.end - c.p) < n) return false;
-      if (!read_records(c.p, c.p + n, st, on_message)) return false;
+      if (compression.empty()) {
+        if (!read_records(c.p, c.p + n, st, on_message)) return false;
+      } else {
+        std::string records;  // this chunk's own buffer: nested reading keeps no pointer into it afterwards
+        detail::decompress_chunk(compression, c.p, n, uncompressed_size, &records);
+        const auto* r = reinterpret_cast<const std::uint8_t*>(records.data());
+        if (!read_records(r, r + records.size(), st, on_message)) return false;
+      }
     }
     p += len;
   }

@@ -8,6 +8,8 @@
 #include <system_error>
 #include <tuple>
 
+#include "mcap_compression.hpp"
+
 namespace mavstack::recorder {
 namespace {
 constexpr char kMagic[] = "\x89MCAP0\r\n";
@@ -58,7 +60,10 @@ uint32_t crc32(const void* data, std::size_t size, uint32_t crc) {
   return ~crc;
 }
 
-McapWriter::McapWriter(const std::string& path, McapWriterOptions options) : path_(path), options_(std::move(options)) {
+McapWriter::McapWriter(const std::string& path, McapWriterOptions options)
+    : path_(path),
+      options_(std::move(options)),
+      compressor_(std::make_unique<detail::ChunkCompressor>(options_.compression, options_.compression_level)) {
   file_ = std::fopen(path.c_str(), "wb");
   if (!file_) throw std::system_error(errno, std::generic_category(), "cannot create '" + path + "'");
   std::string head(kMagic, kMagicSize);
@@ -167,17 +172,20 @@ void McapWriter::flush_if_older(uint64_t now_ns) {
 
 void McapWriter::flush_chunk() {
   if (!file_ || chunk_messages_ == 0) return;
+  const bool compressed = options_.compression != McapCompression::kNone;
+  if (compressed) compressor_->compress(chunk_, &compressed_);
+  const std::string& records = compressed ? compressed_ : chunk_;
   std::string b;
   put<uint64_t>(b, chunk_start_time_);
   put<uint64_t>(b, chunk_end_time_);
   put<uint64_t>(b, chunk_.size());  // uncompressed_size
-  put<uint32_t>(b, crc32(chunk_.data(), chunk_.size()));
-  put_string(b, "");  // compression: none
-  put<uint64_t>(b, chunk_.size());  // records: uint64 length prefix
-  b += chunk_;
+  put<uint32_t>(b, crc32(chunk_.data(), chunk_.size()));  // of the uncompressed records
+  put_string(b, compressed ? compression_name(options_.compression) : "");
+  put<uint64_t>(b, records.size());  // records: uint64 length prefix
+  b += records;
   std::string out = record(kChunk, b);
 
-  ChunkIndexEntry index{chunk_start_time_, chunk_end_time_, offset_, out.size(), {}, 0, chunk_.size()};
+  ChunkIndexEntry index{chunk_start_time_, chunk_end_time_, offset_, out.size(), {}, 0, records.size(), chunk_.size()};
   const uint64_t index_start = offset_ + out.size();
   for (const auto& [channel, entries] : chunk_message_index_) {
     index.message_index_offsets[channel] = offset_ + out.size();
@@ -198,6 +206,7 @@ void McapWriter::flush_chunk() {
 
   chunk_indexes_.push_back(std::move(index));
   ++stats_.chunk_count;
+  uncompressed_chunk_bytes_ += chunk_.size();
   chunk_.clear();
   chunk_messages_ = 0;
   chunk_message_index_.clear();
@@ -269,9 +278,9 @@ void McapWriter::close() {
       }
       put_string(b, map);
       put<uint64_t>(b, c.message_index_length);
-      put_string(b, "");           // compression
-      put<uint64_t>(b, c.records_size);  // compressed_size
-      put<uint64_t>(b, c.records_size);  // uncompressed_size
+      put_string(b, options_.compression == McapCompression::kNone ? "" : compression_name(options_.compression));
+      put<uint64_t>(b, c.compressed_size);
+      put<uint64_t>(b, c.uncompressed_size);
       s += record(kChunkIndex, b);
     }
     group(kChunkIndex, s);

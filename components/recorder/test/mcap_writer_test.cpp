@@ -1,8 +1,11 @@
 // McapWriter against a small MCAP reader written here from the spec (independent of the writer's code):
 // records, chunk contents, message indexes, chunk indexes, statistics, summary offsets, CRCs, and a file
-// cut mid-chunk (what kill -9 leaves) that still yields every message of its complete chunks.
+// cut mid-chunk (what kill -9 leaves) that still yields every message of its complete chunks; each with
+// uncompressed, lz4 and zstd chunks. read_mcap (mav report's reader) reads the same messages back.
 #include <gtest/gtest.h>
+#include <lz4frame.h>
 #include <unistd.h>
+#include <zstd.h>
 
 #include <cstdio>
 #include <cstring>
@@ -13,9 +16,11 @@
 #include <string>
 #include <vector>
 
+#include "mavstack/recorder/mcap_reader.hpp"
 #include "mavstack/recorder/mcap_writer.hpp"
 
 namespace {
+using mavstack::recorder::McapCompression;
 using mavstack::recorder::McapWriter;
 using mavstack::recorder::McapWriterOptions;
 using Bytes = std::string;
@@ -93,10 +98,32 @@ Message parse_message(const Bytes& b, const Record& r) {
   return m;
 }
 
+// The spec's decompression, called directly on the libraries (one-shot zstd, a frame of lz4).
+Bytes decompress(const Bytes& compression, const Bytes& stored, uint64_t size) {
+  if (compression.empty()) return stored;
+  Bytes out(size, '\0');
+  if (compression == "zstd") {
+    const std::size_t n = ZSTD_decompress(out.data(), out.size(), stored.data(), stored.size());
+    if (ZSTD_isError(n) || n != size) throw std::runtime_error("zstd chunk does not decompress");
+  } else if (compression == "lz4") {
+    LZ4F_dctx* ctx = nullptr;
+    LZ4F_createDecompressionContext(&ctx, LZ4F_VERSION);
+    std::size_t out_n = out.size(), in_n = stored.size();
+    const std::size_t rest = LZ4F_decompress(ctx, out.data(), &out_n, stored.data(), &in_n, nullptr);
+    LZ4F_freeDecompressionContext(ctx);
+    if (LZ4F_isError(rest) || rest != 0 || out_n != size) throw std::runtime_error("lz4 chunk does not decompress");
+  } else {
+    throw std::runtime_error("unknown compression " + compression);
+  }
+  return out;
+}
+
 struct Chunk {
   uint64_t start_time, end_time, uncompressed_size;
   uint32_t crc;
-  Bytes compression, records;
+  Bytes compression;
+  uint64_t stored_size;  // of the records as stored (compressed)
+  Bytes records;         // uncompressed
 };
 Chunk parse_chunk(const Bytes& b, const Record& r) {
   Cursor c(b, r.body, r.body + r.length);
@@ -106,9 +133,23 @@ Chunk parse_chunk(const Bytes& b, const Record& r) {
   k.uncompressed_size = c.uint(8);
   k.crc = static_cast<uint32_t>(c.uint(4));
   k.compression = c.str();
-  k.records = c.bytes(c.uint(8));
+  const Bytes stored = c.bytes(c.uint(8));
+  k.stored_size = stored.size();
+  k.records = decompress(k.compression, stored, k.uncompressed_size);
   return k;
 }
+
+// MCAP's name of a compression in Chunk and ChunkIndex records.
+Bytes mcap_name(McapCompression c) {
+  return c == McapCompression::kNone ? "" : mavstack::recorder::compression_name(c);
+}
+
+class McapWriterCompressed : public ::testing::TestWithParam<McapCompression> {};
+INSTANTIATE_TEST_SUITE_P(Compression, McapWriterCompressed,
+                         ::testing::Values(McapCompression::kNone, McapCompression::kLz4, McapCompression::kZstd),
+                         [](const ::testing::TestParamInfo<McapCompression>& param) {
+                           return std::string(mavstack::recorder::compression_name(param.param));
+                         });
 
 // Stream reading, as a reader of a crashed recording would: every message of every complete chunk, with a
 // check that its channel (and the channel's schema) appeared earlier in the same chunk.
@@ -195,10 +236,12 @@ TEST(Crc32, KnownValue) {
   EXPECT_EQ(mavstack::recorder::crc32("6789", 4, mavstack::recorder::crc32("12345", 5)), 0xCBF43926u);
 }
 
-TEST(McapWriter, CompleteFileHasIndexedChunksAndSummary) {
+// Whatever the compression, the file has the spec's layout and the summary indexes every message.
+TEST_P(McapWriterCompressed, CompleteFileHasIndexedChunksAndSummary) {
   const std::string path = temp_path("complete");
   McapWriterOptions opt;
   opt.chunk_size_bytes = 4096;
+  opt.compression = GetParam();
   Written written;
   {
     McapWriter w(path, opt);
@@ -240,9 +283,12 @@ TEST(McapWriter, CompleteFileHasIndexedChunksAndSummary) {
   ASSERT_GE(chunk_recs.size(), 10u) << "4 KiB chunks for ~50 KiB of messages";
   for (const Record* r : chunk_recs) {
     const Chunk k = parse_chunk(b, *r);
-    EXPECT_EQ(k.compression, "");
+    EXPECT_EQ(k.compression, mcap_name(GetParam()));
     EXPECT_EQ(k.uncompressed_size, k.records.size());
-    EXPECT_EQ(k.crc, ref_crc32(k.records));
+    EXPECT_EQ(k.crc, ref_crc32(k.records)) << "CRC of the uncompressed records";
+    if (GetParam() != McapCompression::kNone) {
+      EXPECT_LT(k.stored_size, k.records.size()) << "repetitive payloads shrink";
+    }
   }
   expect_same(written.messages, stream_messages(b), written.messages.size());
 
@@ -313,9 +359,9 @@ TEST(McapWriter, CompleteFileHasIndexedChunksAndSummary) {
     EXPECT_EQ(c.uint(8), chunk_recs[i]->length + 9);
     const Bytes offsets = c.str();
     const uint64_t index_length = c.uint(8);
-    EXPECT_EQ(c.str(), "");
-    EXPECT_EQ(c.uint(8), k.records.size());
-    EXPECT_EQ(c.uint(8), k.records.size());
+    EXPECT_EQ(c.str(), mcap_name(GetParam()));
+    EXPECT_EQ(c.uint(8), k.stored_size);     // compressed_size
+    EXPECT_EQ(c.uint(8), k.records.size());  // uncompressed_size
     uint64_t seen_length = 0;
     Cursor o(offsets);
     while (o.has(10)) {
@@ -344,10 +390,12 @@ TEST(McapWriter, CompleteFileHasIndexedChunksAndSummary) {
   EXPECT_EQ(indexed, written.messages.size());
 }
 
-TEST(McapWriter, FileCutMidChunkKeepsCompleteChunks) {
+// What kill -9 leaves: a file cut inside a chunk yields exactly the messages of the chunks before it.
+TEST_P(McapWriterCompressed, FileCutMidChunkKeepsCompleteChunks) {
   const std::string path = temp_path("cut");
   McapWriterOptions opt;
   opt.chunk_size_bytes = 2048;
+  opt.compression = GetParam();
   Written written;
   {
     McapWriter w(path, opt);
@@ -365,6 +413,18 @@ TEST(McapWriter, FileCutMidChunkKeepsCompleteChunks) {
   int complete = 0;
   const auto got = stream_messages(b, &complete);
   EXPECT_EQ(complete, 3);
+  {  // read_mcap too
+    const std::string cut_path = temp_path("cut_file");
+    std::ofstream(cut_path, std::ios::binary) << b;
+    std::size_t n = 0;
+    mavstack::recorder::read_mcap(cut_path, [&](const mavstack::recorder::McapMessage& m) {
+      ASSERT_LT(n, got.size());
+      EXPECT_EQ(Bytes(m.data.begin(), m.data.end()), got[n].data) << n;
+      ++n;
+    });
+    std::remove(cut_path.c_str());
+    EXPECT_EQ(n, got.size());
+  }
   // Messages of the first three chunks, exactly.
   std::size_t in_three = 0;
   for (const Record& r : recs) {
@@ -376,6 +436,49 @@ TEST(McapWriter, FileCutMidChunkKeepsCompleteChunks) {
   }
   ASSERT_GT(in_three, 0u);
   expect_same(written.messages, got, in_three);
+}
+
+// mav report's reader returns every message as written, in order, with topic and schema, compressed or not.
+TEST_P(McapWriterCompressed, ReadMcapReadsEveryMessageBack) {
+  const std::string path = temp_path("read_back");
+  McapWriterOptions opt;
+  opt.chunk_size_bytes = 4096;
+  opt.compression = GetParam();
+  Written written;
+  {
+    McapWriter w(path, opt);
+    written = write_sample_file(w, 500);
+    w.close();
+    if (GetParam() != McapCompression::kNone) {
+      EXPECT_LT(w.bytes_written(), w.uncompressed_chunk_bytes());
+    }
+  }
+  std::vector<mavstack::recorder::McapMessage> got;
+  const uint64_t n = mavstack::recorder::read_mcap(path, [&](const mavstack::recorder::McapMessage& m) { got.push_back(m); });
+  std::remove(path.c_str());
+  ASSERT_EQ(n, written.messages.size());
+  ASSERT_EQ(got.size(), written.messages.size());
+  for (std::size_t i = 0; i < got.size(); ++i) {
+    const Message& want = written.messages[i];
+    EXPECT_EQ(got[i].topic, want.channel == 0 ? "mavstack/imu" : "mavstack/vehicle_state") << i;
+    EXPECT_EQ(got[i].schema_name, want.channel == 0 ? "mavstack::msg::ImuSample" : "mavstack::msg::VehicleState") << i;
+    EXPECT_EQ(got[i].log_time_ns, want.log_time) << i;
+    EXPECT_EQ(got[i].publish_time_ns, want.publish_time) << i;
+    EXPECT_EQ(Bytes(got[i].data.begin(), got[i].data.end()), want.data) << i;
+  }
+}
+
+// The CLI's names map to the compressions and back; an unknown name lists the known ones.
+TEST(McapCompression, NamesRoundTripAndUnknownIsRejected) {
+  for (McapCompression c : {McapCompression::kNone, McapCompression::kLz4, McapCompression::kZstd}) {
+    EXPECT_EQ(mavstack::recorder::parse_mcap_compression(mavstack::recorder::compression_name(c)), c);
+  }
+  try {
+    mavstack::recorder::parse_mcap_compression("gzip");
+    FAIL() << "gzip accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "unknown compression 'gzip' (known: none, lz4, zstd)");
+  }
 }
 
 TEST(McapWriter, ChunksReachTheFileWhileStillOpen) {

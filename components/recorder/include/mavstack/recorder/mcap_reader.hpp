@@ -1,5 +1,6 @@
 #pragma once
-// Reading MCAP files written by McapWriter (uncompressed chunks), for offline tools (`mav sysid FILE.mcap`).
+// Reading MCAP files written by McapWriter (chunks uncompressed, lz4 or zstd), for offline tools (`mav report`,
+// `mav replay`, `mav sysid FILE.mcap`).
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -16,6 +17,7 @@ struct McapMessage {
 
 /// Calls `on_message` for every message in file order. A file cut short (e.g. by kill -9) yields the
 /// messages of its complete records; returns how many were read.
-/// @throws std::runtime_error if the file cannot be opened, is not MCAP, or uses a compression we lack.
+/// @throws std::runtime_error if the file cannot be opened, is not MCAP, uses a compression other than lz4 and
+/// zstd, or has a complete chunk that does not decompress.
 std::uint64_t read_mcap(const std::string& path, const std::function<void(const McapMessage&)>& on_message);
 }  // namespace mavstack::recorder

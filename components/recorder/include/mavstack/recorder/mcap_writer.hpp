@@ -1,19 +1,32 @@
 #pragma once
-// MCAP writer (https://mcap.dev/spec), pure C++: chunked, uncompressed, indexed, no DDS.
+// MCAP writer (https://mcap.dev/spec), pure C++: chunked, compressed (zstd by default, lz4 or none),
+// indexed, no DDS.
 //
 // File layout: magic, Header, chunks (each followed by its MessageIndex records), DataEnd, summary
 // (Schema, Channel, Statistics, ChunkIndex records), SummaryOffset records, Footer, magic.
 // Every chunk repeats the Schema and Channel records of the channels it carries, before their first
 // message in it, so each chunk decodes on its own. A chunk goes to the file (and is flushed) as soon as it
-// closes, so a file cut by kill -9 stays readable by a stream reader up to its last complete chunk.
+// closes, so a file cut by kill -9 stays readable by a stream reader up to its last complete chunk
+// (a chunk is compressed whole before it is written: compression changes nothing there).
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace mavstack::recorder {
+namespace detail {
+class ChunkCompressor;
+}
+
+/// Compression of the chunks' records: MCAP's "" (none), "lz4" (LZ4 frame) and "zstd".
+enum class McapCompression { kNone, kLz4, kZstd };
+/// "none", "lz4" or "zstd". @throws std::invalid_argument naming the known ones.
+McapCompression parse_mcap_compression(const std::string& name);
+/// "none", "lz4" or "zstd" (the CLI's names; MCAP writes "" for none).
+const char* compression_name(McapCompression compression);
 
 /// CRC-32 (ISO-HDLC, as zlib and MCAP use), continued from `crc` (0 to start).
 uint32_t crc32(const void* data, std::size_t size, uint32_t crc = 0);
@@ -23,6 +36,8 @@ struct McapWriterOptions {
   uint64_t chunk_duration_ns = 1'000'000'000;  // ... or once it spans this much log time
   std::string library = "mavstack-recorder";  // Header.library (Header.profile stays empty)
   bool fsync_chunks = false;                   // fsync after each chunk, not only fflush
+  McapCompression compression = McapCompression::kZstd;  // of each chunk's records
+  int compression_level = 0;                   // 0: the library's default (zstd 3, lz4 fast mode)
 };
 
 struct McapStatistics {
@@ -64,6 +79,8 @@ class McapWriter {
   bool is_open() const { return file_ != nullptr; }
   /// Bytes written to the file so far (its size once closed).
   uint64_t bytes_written() const { return offset_; }
+  /// Bytes of chunk records before compression, written so far (the file's size without compression).
+  uint64_t uncompressed_chunk_bytes() const { return uncompressed_chunk_bytes_; }
 
  private:
   struct Schema {
@@ -78,7 +95,7 @@ class McapWriter {
   struct ChunkIndexEntry {
     uint64_t start_time, end_time, chunk_start, chunk_length;
     std::map<uint16_t, uint64_t> message_index_offsets;
-    uint64_t message_index_length, records_size;
+    uint64_t message_index_length, compressed_size, uncompressed_size;
   };
 
   void write_raw(const std::string& bytes);  // to the file, CRC of the data section kept up to date
@@ -94,6 +111,9 @@ class McapWriter {
   std::vector<Channel> channels_;  // id = index
   McapStatistics stats_;
   std::vector<ChunkIndexEntry> chunk_indexes_;
+  std::unique_ptr<detail::ChunkCompressor> compressor_;
+  std::string compressed_;  // reused buffer
+  uint64_t uncompressed_chunk_bytes_ = 0;
 
   // The open chunk.
   std::string chunk_;  // its records
