@@ -21,6 +21,12 @@ extern "C" const dds_topic_descriptor_t* const mavstack_recorder_cyclone_descrip
 
 namespace mavstack::recorder {
 namespace {
+double thread_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
+}
+
 uint64_t realtime_ns() {
   timespec ts{};
   clock_gettime(CLOCK_REALTIME, &ts);
@@ -163,6 +169,7 @@ struct Recorder::Impl {
   void record(const std::atomic<bool>& stop_a, const std::atomic<bool>& stop_b, double duration_s,
               uint64_t max_messages) {
     const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(duration_s);
+    const double cpu0 = thread_cpu_s();
     std::vector<dds_attach_t> triggered(topics.size());
     while (!stop_a.load() && !stop_b.load()) {
       if (duration_s > 0.0 && std::chrono::steady_clock::now() >= until) break;
@@ -173,10 +180,13 @@ struct Recorder::Impl {
         drain(*topics[static_cast<std::size_t>(triggered[static_cast<std::size_t>(i)])]);
       }
       writer.flush_if_older(realtime_ns());
+      cpu_s.store(cpu_before + thread_cpu_s() - cpu0, std::memory_order_relaxed);
     }
     if (max_messages == 0 || total < max_messages) {
       for (auto& t : topics) drain(*t);  // what arrived before the stop
     }
+    cpu_before += thread_cpu_s() - cpu0;
+    cpu_s.store(cpu_before, std::memory_order_relaxed);
   }
 
   McapWriter writer;
@@ -184,6 +194,8 @@ struct Recorder::Impl {
   std::vector<std::unique_ptr<Topic>> topics;
   std::vector<unsigned char> buffer;
   uint64_t total = 0;
+  double cpu_before = 0.0;          // CPU of earlier record() calls (s)
+  std::atomic<double> cpu_s{0.0};   // of every record() call so far (s), read by other threads
 };
 
 Recorder::Recorder(const std::string& mcap_path, const RecorderOptions& options)
@@ -209,11 +221,15 @@ void Recorder::run(const std::atomic<bool>& stop_flag, double duration_s, uint64
   stop();
 }
 
+double Recorder::record_thread_cpu_s() const { return impl_->cpu_s.load(std::memory_order_relaxed); }
+
 void Recorder::stop() {
   thread_stop_ = true;
   if (thread_.joinable()) thread_.join();
   if (!impl_->writer.is_open()) return;
-  impl_->writer.close();
+  const double cpu0 = thread_cpu_s();
+  impl_->writer.close();  // the last chunk is compressed here: counted as the recorder's work
+  impl_->cpu_s.store(impl_->cpu_before + thread_cpu_s() - cpu0, std::memory_order_relaxed);
   file_size_ = impl_->writer.bytes_written();
   final_counts_ = counts();
   // Participant gone before the file is reported: a later process on this domain starts clean.

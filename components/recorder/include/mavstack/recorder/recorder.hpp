@@ -63,6 +63,9 @@ class Recorder {
   std::vector<TopicCount> counts() const;
   /// Total bytes the file has once closed (0 before).
   uint64_t file_size() const { return file_size_; }
+  /// CPU time (s) the recording loop's thread has used so far: taking samples, deriving the scene channels,
+  /// compressing and writing (not Cyclone's own receive threads). Complete once stopped.
+  double record_thread_cpu_s() const;
 
  private:
   struct Impl;
