@@ -1,15 +1,22 @@
 // Checks a `mav record` file with Foxglove's own libraries: @mcap/core reads it (indexed reader through the
-// summary for a cleanly closed file, stream reader otherwise), @foxglove/omgidl-parser parses every
-// channel's schema and @foxglove/omgidl-serialization decodes every message with that schema alone.
+// summary for a cleanly closed file, stream reader otherwise) with @mcap/support's decompressors (zstd,
+// lz4: what Foxglove itself loads), @foxglove/omgidl-parser parses every channel's schema and
+// @foxglove/omgidl-serialization decodes every message with that schema alone.
 //
 //   node check_mcap.mjs FILE.mcap [--mode indexed|stream|truncated] [--expect a,b] [--catalog FILE]
-//                       [--total N] [--seq topic[:field],...]
+//                       [--total N] [--seq topic[:field],...] [--compression none|lz4|zstd] [--scene]
 //   --mode indexed    (default) summary, statistics, chunk indexes must be there; messages via the indexes;
 //                     the stream reader must also read the whole file to its end.
 //   --mode truncated  a file cut by kill -9: no summary needed; the stream reader reads up to the cut.
 //   --expect          topic keys (topic "mavstack/<key>") that must have messages
 //   --catalog FILE    `mav topics --json`: one channel per topic of the catalog, schema name = its type
-//   --total N         the recorder's own count of recorded messages: the file must hold exactly these
+//   --total N         the recorder's own count of recorded DDS samples: the file must hold exactly these
+//                     (derived channels, those with metadata derived_from, apart)
+//   --compression C   every chunk must be compressed with C (default zstd; none: uncompressed)
+//   --scene           the derived channels (mavstack/scene/...) are there with Foxglove's schema names and
+//                     carry the recorded values: tf/truth = ground_truth, tf/estimate = vehicle_state,
+//                     reference = controller_reference at the same stamps, 50 Hz by stamp; one trajectory
+//                     scene and one poses message per trajectory
 //   --seq             topics on which header.seq must strictly increase, per writer; a writer is told apart
 //                     by `field` of the message (e.g. status:pid: one status writer per process), else by
 //                     order: a seq back to 1 is a new writer (the file does not name writers)
@@ -18,12 +25,15 @@ import fs from "node:fs";
 import process from "node:process";
 
 import { McapIndexedReader, McapStreamReader } from "@mcap/core";
+import { loadDecompressHandlers } from "@mcap/support";
 import { parseIDL } from "@foxglove/omgidl-parser";
 import { MessageReader } from "@foxglove/omgidl-serialization";
 
+const decompressHandlers = await loadDecompressHandlers();
+
 const args = process.argv.slice(2);
 const file = args.shift();
-const opt = { mode: "indexed", expect: [], seq: [], catalog: null };
+const opt = { mode: "indexed", expect: [], seq: [], catalog: null, compression: "zstd", scene: false };
 while (args.length) {
   const a = args.shift();
   if (a === "--mode") opt.mode = args.shift();
@@ -31,6 +41,8 @@ while (args.length) {
   else if (a === "--seq") opt.seq = args.shift().split(",").filter(Boolean);
   else if (a === "--catalog") opt.catalog = JSON.parse(fs.readFileSync(args.shift(), "utf8"));
   else if (a === "--total") opt.total = Number(args.shift());
+  else if (a === "--compression") opt.compression = args.shift();
+  else if (a === "--scene") opt.scene = true;
   else {
     console.error(`unknown argument ${a}`);
     process.exit(2);
@@ -54,10 +66,12 @@ const bytes = fs.readFileSync(file);
 const channels = new Map(); // id -> channel
 const schemas = new Map(); // id -> schema
 const messages = []; // {channelId, sequence, logTime, publishTime, data}
+const chunkCompressions = new Set(); // as the stream reader met them
+const mcapCompression = opt.compression === "none" ? "" : opt.compression;
 
 // 1. The stream reader: every file, whatever its state. Chunks' CRCs are validated.
 {
-  const reader = new McapStreamReader({ validateCrcs: true });
+  const reader = new McapStreamReader({ validateCrcs: true, decompressHandlers });
   reader.append(bytes);
   let error = null;
   let records = 0;
@@ -79,6 +93,21 @@ const messages = []; // {channelId, sequence, logTime, publishTime, data}
   }
 }
 
+// The stream reader decompresses chunks without showing them: their compression from the records themselves
+// (opcode, uint64 length; a Chunk's compression string after its times, size and CRC).
+for (let p = 8; p + 9 <= bytes.length;) {
+  const op = bytes[p];
+  const len = Number(bytes.readBigUInt64LE(p + 1));
+  if (p + 9 + len > bytes.length) break; // cut by kill -9
+  if (op === 0x06) {
+    const n = bytes.readUInt32LE(p + 9 + 28);
+    chunkCompressions.add(bytes.subarray(p + 9 + 32, p + 9 + 32 + n).toString());
+  }
+  p += 9 + len;
+}
+check(chunkCompressions.size > 0 && [...chunkCompressions].every((c) => c === mcapCompression),
+  `every complete chunk ${opt.compression}`, [...chunkCompressions].map((c) => c || "none").join(", "));
+
 // 2. The indexed reader: summary, statistics, chunk indexes, messages through the message indexes.
 if (opt.mode === "indexed") {
   const readable = {
@@ -86,11 +115,15 @@ if (opt.mode === "indexed") {
     read: async (offset, size) => bytes.subarray(Number(offset), Number(offset + size)),
   };
   try {
-    const reader = await McapIndexedReader.Initialize({ readable });
+    const reader = await McapIndexedReader.Initialize({ readable, decompressHandlers });
     check(reader.header.profile === "", "header profile is empty", JSON.stringify(reader.header.profile));
     check(reader.statistics !== undefined, "summary has statistics");
     check(reader.chunkIndexes.length > 0, "summary has chunk indexes", `${reader.chunkIndexes.length} chunks`);
-    check(reader.chunkIndexes.every((c) => c.compression === ""), "chunks are uncompressed");
+    check(reader.chunkIndexes.every((c) => c.compression === mcapCompression), `chunk indexes: every chunk ${opt.compression}`,
+      [...new Set(reader.chunkIndexes.map((c) => c.compression || "none"))].join(", "));
+    const stored = reader.chunkIndexes.reduce((a, c) => a + c.compressedSize, 0n);
+    const raw = reader.chunkIndexes.reduce((a, c) => a + c.uncompressedSize, 0n);
+    console.log(`info chunks: ${stored} bytes stored, ${raw} uncompressed (${(Number(stored) / Number(raw) * 100).toFixed(1)} %)`);
     check(reader.summaryOffsetsByOpcode.size >= 4, "summary offsets for schemas, channels, statistics, chunk indexes",
       `${reader.summaryOffsetsByOpcode.size} groups`);
     check(reader.channelsById.size === channels.size, "summary lists the channels of the data section",
@@ -115,9 +148,11 @@ if (opt.mode === "indexed") {
   }
 }
 
-// 3. Channels and schemas.
-const topicsSeen = [...channels.values()].map((c) => c.topic).sort();
+// 3. Channels and schemas. Derived channels (metadata derived_from) are not DDS topics of the catalog.
+const isDerived = (ch) => ch.metadata.has("derived_from");
+const topicsSeen = [...channels.values()].filter((c) => !isDerived(c)).map((c) => c.topic).sort();
 console.log(`channels: ${topicsSeen.join(", ")}`);
+console.log(`derived channels: ${[...channels.values()].filter(isDerived).map((c) => c.topic).sort().join(", ")}`);
 if (opt.catalog) {
   const want = opt.catalog.map((t) => t.dds_name).sort();
   check(JSON.stringify(want) === JSON.stringify(topicsSeen), "one channel per topic of the catalog",
@@ -145,6 +180,9 @@ for (const ch of channels.values()) {
 // 4. Every message decodes with its schema alone.
 const counts = new Map();
 const decodeErrors = new Map();
+const decodedByTopic = new Map(); // topic -> [decoded message], for the scene checks
+const keepDecoded = new Set(["mavstack/ground_truth", "mavstack/vehicle_state", "mavstack/controller_reference",
+  "mavstack/trajectory"]);
 const seqState = new Map(); // topic|writer -> last seq
 const seqProblems = new Map();
 const seqRange = new Map(); // topic -> {first, last, n}
@@ -165,6 +203,10 @@ for (const m of messages) {
     continue;
   }
   if (m.data[0] !== 0 || m.data[1] !== 1) badHeader++;
+  if (opt.scene && (keepDecoded.has(ch.topic) || isDerived(ch))) {
+    if (!decodedByTopic.has(ch.topic)) decodedByTopic.set(ch.topic, []);
+    decodedByTopic.get(ch.topic).push(msg);
+  }
   if (ch.topic !== "mavstack/status" && msg.header) {
     const r = seqRange.get(ch.topic) ?? { first: msg.header.seq, last: msg.header.seq, n: 0 };
     if (msg.header.seq < r.first) r.first = msg.header.seq;
@@ -199,7 +241,71 @@ for (const ch of [...channels.values()].sort((a, b) => a.id - b.id)) {
 }
 check(badHeader === 0, "every message starts with the CDR_LE encapsulation header 00 01", `${badHeader} without`);
 if (opt.total !== undefined) {
-  check(messages.length === opt.total, "the file holds every message the recorder counted", `${messages.length} vs ${opt.total}`);
+  const samples = messages.filter((m) => !isDerived(channels.get(m.channelId))).length;
+  check(samples === opt.total, "the file holds every sample the recorder counted", `${samples} vs ${opt.total}`);
+}
+
+// 5. The derived channels Foxglove's 3-D panel draws, decoded by Foxglove's reader, against the samples.
+if (opt.scene) {
+  const want = {
+    "mavstack/scene/tf/truth": "foxglove::FrameTransform", "mavstack/scene/tf/estimate": "foxglove::FrameTransform",
+    "mavstack/scene/reference": "foxglove::SceneUpdate", "mavstack/scene/trajectory": "foxglove::SceneUpdate",
+    "mavstack/scene/trajectory_poses": "foxglove::PosesInFrame", "mavstack/scene/vehicle": "foxglove::SceneUpdate",
+  };
+  for (const [topic, schema] of Object.entries(want)) {
+    const ch = [...channels.values()].find((c) => c.topic === topic);
+    const s = ch && schemas.get(ch.schemaId);
+    check(s?.name === schema && s?.encoding === "omgidl" && ch.messageEncoding === "cdr" && (counts.get(topic) ?? 0) > 0,
+      `${topic}: ${schema} (omgidl, cdr) with messages`, `${s?.name}, ${counts.get(topic) ?? 0} messages`);
+  }
+  const ns = (t) => BigInt(t.sec) * 1000000000n + BigInt(t.nsec);
+  const byStamp = (topic) => new Map((decodedByTopic.get(topic) ?? []).map((m) => [m.header.stamp_ns, m]));
+  const sameStamp = (derivedTopic, sourceTopic, value, expected) => {
+    const source = byStamp(sourceTopic);
+    let n = 0, bad = 0, missing = 0;
+    for (const m of decodedByTopic.get(derivedTopic) ?? []) {
+      const s = source.get(value.stamp(m));
+      if (!s) { missing++; continue; }
+      n++;
+      const a = value.get(m), b = expected(s);
+      if (a.some((v, i) => v !== b[i])) bad++;
+    }
+    check(n > 0 && bad === 0 && missing === 0, `${derivedTopic}: values equal ${sourceTopic} at the same stamps`,
+      `${n} compared, ${bad} differ, ${missing} without a recorded source sample`);
+    // 50 Hz by stamp: one message per 20 ms window of the source's stamps.
+    const windows = new Set([...source.keys()].map((t) => t / 20000000n));
+    check((decodedByTopic.get(derivedTopic) ?? []).length === windows.size, `${derivedTopic}: one message per 20 ms of stamps`,
+      `${(decodedByTopic.get(derivedTopic) ?? []).length} messages, ${windows.size} windows`);
+  };
+  const tf = {
+    stamp: (m) => ns(m.timestamp),
+    get: (m) => [m.translation.x, m.translation.y, m.translation.z, m.rotation.w, m.rotation.x, m.rotation.y, m.rotation.z],
+  };
+  sameStamp("mavstack/scene/tf/truth", "mavstack/ground_truth", tf, (s) => [...s.p_W, ...s.q_WB]);
+  sameStamp("mavstack/scene/tf/estimate", "mavstack/vehicle_state", tf, (s) => [...s.p_W, ...s.q_WB]);
+  const frames = new Set((decodedByTopic.get("mavstack/scene/tf/truth") ?? []).map((m) => `${m.parent_frame_id}->${m.child_frame_id}`));
+  check(frames.size === 1 && frames.has("world->vehicle"), "tf/truth: world -> vehicle", [...frames].join(", "));
+  sameStamp("mavstack/scene/reference", "mavstack/controller_reference",
+    { stamp: (m) => ns(m.entities[0].timestamp), get: (m) => { const p = m.entities[0].spheres[0].pose.position; return [p.x, p.y, p.z]; } },
+    (s) => [...s.p_ref_W]);
+  const trajectories = decodedByTopic.get("mavstack/trajectory") ?? [];
+  const scenes = decodedByTopic.get("mavstack/scene/trajectory") ?? [];
+  const poses = decodedByTopic.get("mavstack/scene/trajectory_poses") ?? [];
+  check(trajectories.length > 0 && scenes.length === trajectories.length && poses.length === trajectories.length,
+    "one trajectory scene and one poses message per recorded trajectory",
+    `${trajectories.length} trajectories, ${scenes.length} scenes, ${poses.length} poses`);
+  let badLine = 0;
+  scenes.forEach((u, i) => {
+    const e = u.entities[0];
+    const t = trajectories[i];
+    const c0 = t?.segments?.[0];
+    const first = e?.lines?.[0]?.points?.[0];
+    // The line starts at the trajectory's start: segment 0's constant coefficients.
+    if (!c0 || !first || first.x !== c0.coeff_x[0] || first.y !== c0.coeff_y[0] || first.z !== c0.coeff_z[0] ||
+        e.spheres.length !== t.segments.length + 1) badLine++;
+  });
+  check(scenes.length > 0 && badLine === 0, "trajectory scenes start at their trajectory's start, one waypoint per joint",
+    `${badLine} of ${scenes.length} differ`);
 }
 for (const key of opt.expect) {
   const n = counts.get(`mavstack/${key}`) ?? 0;

@@ -3,10 +3,11 @@
 # and Foxglove's own libraries read the file.
 #   run.sh MAV NODE NPM DOMAIN
 # (a) installs the pinned npm packages with `npm ci` if node_modules lacks them (fails, does not skip,
-#     without the registry), (b) records a short flight and stops the recorder with SIGINT: the file must
-#     be complete (summary, indexes) and every message must decode with its channel's schema alone,
-#     (c) records the flight again and kills the recorder with SIGKILL mid-flight: the file must stay
-#     readable by the stream reader up to its last chunk.
+#     without the registry), (b) records a short flight with two recorders at once, zstd (the default) and
+#     lz4 chunks, and stops them with SIGINT: each file must be complete (summary, indexes), every message
+#     must decode with its channel's schema alone, and the derived Foxglove channels must carry the
+#     recorded values, (c) records the flight again (zstd) and kills the recorder with SIGKILL mid-flight:
+#     the file must stay readable by the stream reader up to its last chunk.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 mav=${1:?usage: run.sh MAV NODE NPM DOMAIN}
@@ -23,16 +24,18 @@ ensure_pinned_npm "$here" "$node" "$npm" recorder_end_to_end
 
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/recorder_e2e.XXXXXX")
 rec_pid=
+rec2_pid=
 cleanup() {
   [ -n "$rec_pid" ] && kill -9 "$rec_pid" 2>/dev/null || true
+  [ -n "$rec2_pid" ] && kill -9 "$rec2_pid" 2>/dev/null || true
   rm -rf "$tmp"
 }
 trap cleanup EXIT
 "$mav" topics --json > "$tmp/topics.json"
 
 # Starts the recorder in the background and waits until its participant exists.
-start_recorder() {  # FILE LOG
-  "$mav" record "$1" --domain "$domain" > "$2" 2>&1 &
+start_recorder() {  # FILE LOG [COMPRESSION]
+  "$mav" record "$1" --domain "$domain" --compression "${3:-zstd}" > "$2" 2>&1 &
   rec_pid=$!
   for _ in $(seq 100); do
     grep -q "^mav record: recording" "$2" && return 0
@@ -52,20 +55,27 @@ fly() {  # LOG
 loop_topics=imu,pose,rotor_speeds,ground_truth,vehicle_state,rate_thrust_command,angular_accel_thrust,rotor_command
 failed=0
 
-echo "== clean stop (SIGINT): complete, indexed file"
+echo "== clean stop (SIGINT): complete, indexed files, zstd and lz4"
+start_recorder "$tmp/clean_lz4.mcap" "$tmp/clean_lz4.log" lz4
+rec2_pid=$rec_pid
 start_recorder "$tmp/clean.mcap" "$tmp/clean.log"
 fly "$tmp/fly1.log"
 sleep 0.5
-kill -INT "$rec_pid"
+kill -INT "$rec_pid" "$rec2_pid"
 rc=0; wait "$rec_pid" || rc=$?
+rc2=0; wait "$rec2_pid" || rc2=$?
 rec_pid=
-cat "$tmp/clean.log"
-[ "$rc" -eq 0 ] || fail "mav record exited with $rc after SIGINT"
-total=$(sed -n 's/^total \([0-9]*\) messages.*/\1/p' "$tmp/clean.log")
-[ -n "$total" ] || fail "mav record printed no total"
-"$node" "$here/check_mcap.mjs" "$tmp/clean.mcap" --mode indexed --catalog "$tmp/topics.json" --total "$total" \
-  --expect "$loop_topics,trajectory,status" \
-  --seq status:pid,trajectory,trajectory_request,trajectory_reply || { failed=1; tail -12 "$tmp/fly1.log"; }
+rec2_pid=
+for c in clean clean_lz4; do cat "$tmp/$c.log"; done
+[ "$rc" -eq 0 ] && [ "$rc2" -eq 0 ] || fail "mav record exited with $rc, $rc2 after SIGINT"
+for c in zstd lz4; do
+  f=$([ "$c" = zstd ] && echo clean || echo clean_lz4)
+  total=$(sed -n 's/^total \([0-9]*\) messages.*/\1/p' "$tmp/$f.log")
+  [ -n "$total" ] || fail "mav record printed no total"
+  "$node" "$here/check_mcap.mjs" "$tmp/$f.mcap" --mode indexed --catalog "$tmp/topics.json" --total "$total" \
+    --compression "$c" --scene --expect "$loop_topics,trajectory,status" \
+    --seq status:pid,trajectory,trajectory_request,trajectory_reply || { failed=1; tail -12 "$tmp/fly1.log"; }
+done
 
 echo "== kill -9 mid-flight: readable up to the last chunk"
 start_recorder "$tmp/killed.mcap" "$tmp/killed.log"
@@ -77,7 +87,7 @@ wait "$rec_pid" 2>/dev/null || true
 rec_pid=
 wait "$fly_pid" || fail "mav fly failed during the kill -9 run"
 ls -l "$tmp/killed.mcap"
-"$node" "$here/check_mcap.mjs" "$tmp/killed.mcap" --mode truncated --expect "$loop_topics" || failed=1
+"$node" "$here/check_mcap.mjs" "$tmp/killed.mcap" --mode truncated --compression zstd --expect "$loop_topics" || failed=1
 
 [ "$failed" -eq 0 ] || fail "a check failed (see above)"
-echo "recorder_end_to_end: both recordings pass"
+echo "recorder_end_to_end: all three recordings pass"

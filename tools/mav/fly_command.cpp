@@ -195,15 +195,17 @@ std::vector<std::string> deployment_overrides(const Scenario& s, bool recording)
 
 int run_fly(const std::vector<std::string>& in, const std::atomic<bool>& stop) {
   std::vector<std::string> args = in;
-  std::string deploy_override, domain_text, record_path, lockstep_override;
+  std::string deploy_override, domain_text, record_path, lockstep_override, compression = "zstd";
   bool json = false, check_only = false;
   for (std::size_t i = 0; i < args.size();) {
-    if ((args[i] == "--deploy" || args[i] == "--domain" || args[i] == "--record" || args[i] == "--lockstep") &&
+    if ((args[i] == "--deploy" || args[i] == "--domain" || args[i] == "--record" || args[i] == "--lockstep" ||
+         args[i] == "--compression") &&
         i + 1 < args.size()) {
-      (args[i] == "--deploy"   ? deploy_override
-       : args[i] == "--domain" ? domain_text
-       : args[i] == "--record" ? record_path
-                               : lockstep_override) = args[i + 1];
+      (args[i] == "--deploy"        ? deploy_override
+       : args[i] == "--domain"      ? domain_text
+       : args[i] == "--record"      ? record_path
+       : args[i] == "--compression" ? compression
+                                    : lockstep_override) = args[i + 1];
       args.erase(args.begin() + static_cast<long>(i), args.begin() + static_cast<long>(i) + 2);
     } else if (args[i] == "--json" || args[i] == "--check") {
       (args[i] == "--json" ? json : check_only) = true;
@@ -215,9 +217,17 @@ int run_fly(const std::vector<std::string>& in, const std::atomic<bool>& stop) {
   if (args.size() != 1) {
     std::fprintf(stderr,
                  "usage: mav fly SCENARIO.yaml [--deploy DEPLOY.yaml] [--domain N] [--record FILE.mcap] [--json] [--check]\n"
-                 "               [--lockstep '{retries: 0, ...}']\n"
+                 "               [--lockstep '{retries: 0, ...}'] [--compression none|lz4|zstd]\n"
+                 "  --compression  of the recording's chunks (default zstd)\n"
                  "  --lockstep  the lockstep protocol's settings, laid over the scenario's and the deployment's\n"
                  "  --check  validate the scenario, its trajectory files and its deployment with the overrides; fly nothing\n");
+    return kExitConfig;
+  }
+  recorder::McapCompression record_compression{};
+  try {
+    record_compression = recorder::parse_mcap_compression(compression);
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "mav fly: --compression: %s\n", e.what());
     return kExitConfig;
   }
   Scenario scenario;
@@ -311,6 +321,7 @@ int run_fly(const std::vector<std::string>& in, const std::atomic<bool>& stop) {
   if (!record_path.empty()) {
     recorder::RecorderOptions ro;
     ro.domain_id = domain;
+    ro.mcap.compression = record_compression;
     rec = std::make_unique<recorder::Recorder>(record_path, ro);
     rec->start();
   }
@@ -467,9 +478,10 @@ int run_fly(const std::vector<std::string>& in, const std::atomic<bool>& stop) {
     rec->stop();
     std::uint64_t total = 0;
     for (const auto& c : rec->counts()) total += c.messages;
-    std::fprintf(stderr, "[info] [fly] recorded %llu messages on %zu topics to %s (%llu bytes)\n",
+    std::fprintf(stderr, "[info] [fly] recorded %llu messages on %zu topics to %s (%llu bytes, %s; recorder thread CPU %.3f s)\n",
                  static_cast<unsigned long long>(total), rec->counts().size(), record_path.c_str(),
-                 static_cast<unsigned long long>(rec->file_size()));
+                 static_cast<unsigned long long>(rec->file_size()), recorder::compression_name(record_compression),
+                 rec->record_thread_cpu_s());
   }
   kill(launcher, SIGTERM);
   int status = 0;

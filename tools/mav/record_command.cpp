@@ -16,7 +16,9 @@ namespace {
 constexpr int kExitUsage = 2;
 
 int usage() {
-  std::fprintf(stderr, "usage: mav record FILE.mcap [--domain N] [--topics a,b,...] [--duration S] [--count N]\n");
+  std::fprintf(stderr,
+               "usage: mav record FILE.mcap [--domain N] [--topics a,b,...] [--duration S] [--count N]\n"
+               "                  [--compression none|lz4|zstd]   (chunks; default zstd)\n");
   return kExitUsage;
 }
 
@@ -63,6 +65,13 @@ int run_record(const std::vector<std::string>& args, const std::atomic<bool>& st
         std::fprintf(stderr, "mav record: --count: expected an integer >= 0, got '%s'\n", args[i].c_str());
         return kExitUsage;
       }
+    } else if (a == "--compression" && has_value) {
+      try {
+        options.mcap.compression = recorder::parse_mcap_compression(args[++i]);
+      } catch (const std::invalid_argument& e) {
+        std::fprintf(stderr, "mav record: --compression: %s\n", e.what());
+        return kExitUsage;
+      }
     } else if (!a.empty() && a[0] != '-' && file.empty()) {
       file = a;
     } else {
@@ -89,8 +98,11 @@ int run_record(const std::vector<std::string>& args, const std::atomic<bool>& st
                 static_cast<unsigned long long>(c.messages), c.writers_total);
     total += c.messages;
   }
-  std::printf("total %llu messages, %llu bytes in %s, recorder CPU %.3f s\n", static_cast<unsigned long long>(total),
-              static_cast<unsigned long long>(rec->file_size()), file.c_str(), cpu);
+  std::printf("derived %llu messages on the scene channels (mavstack/scene/...)\n",
+              static_cast<unsigned long long>(rec->derived_messages()));
+  std::printf("total %llu messages, %llu bytes in %s (%s), recorder CPU %.3f s (recording thread %.3f s)\n",
+              static_cast<unsigned long long>(total), static_cast<unsigned long long>(rec->file_size()), file.c_str(),
+              recorder::compression_name(options.mcap.compression), cpu, rec->record_thread_cpu_s());
   return 0;
 }
 }  // namespace mavstack::tools

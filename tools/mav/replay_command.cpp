@@ -75,7 +75,9 @@ Recording load(const std::string& path) {
       for (const dds::TopicInfo& t : dds::TopicCatalog::builtin().topics()) {
         if (t.dds_name == m.topic) info = &t;
       }
-      if (msg::find_type(m.schema_name) == nullptr) {
+      if (m.schema_name.rfind("foxglove::", 0) == 0) {
+        // The recorder's derived channels for Foxglove (mavstack/scene/...): no DDS topic to replay them on.
+      } else if (msg::find_type(m.schema_name) == nullptr) {
         std::fprintf(stderr, "mav replay: warning: skipping channel '%s': schema '%s' is not a mavstack type\n",
                      m.topic.c_str(), m.schema_name.c_str());
       } else if (info == nullptr) {

@@ -15,6 +15,7 @@
 #include "mavstack/dds/participant.hpp"
 #include "mavstack/dds/topic_catalog.hpp"
 #include "mavstack/msg/type_table.hpp"
+#include "mavstack/recorder/foxglove_messages.hpp"
 
 // gen/cyclone_descriptors.c: every descriptor idlc generated, null-terminated.
 extern "C" const dds_topic_descriptor_t* const mavstack_recorder_cyclone_descriptors[];
@@ -91,10 +92,11 @@ struct Recorder::Impl {
     dds::TopicInfo info;
     dds_entity_t reader = 0;
     uint16_t channel = 0;
+    bool derives = false;  // a source of derived channels
     std::atomic<uint64_t> messages{0};
   };
 
-  Impl(const std::string& path, const RecorderOptions& options) : writer(path, options.mcap) {
+  Impl(const std::string& path, const RecorderOptions& options) : writer(path, options.mcap), deriver(options.scene_options) {
     const auto& catalog = dds::TopicCatalog::builtin();
     std::vector<const dds::TopicInfo*> selected;
     if (options.topics.empty()) {
@@ -134,6 +136,28 @@ struct Recorder::Impl {
       check(dds_waitset_attach(waitset, cond, static_cast<dds_attach_t>(topics.size())), "waitset attach");
       topics.push_back(std::move(t));
     }
+    if (options.scene) add_scene_channels();
+  }
+
+  // One channel per derived channel whose source is recorded, one schema per Foxglove type.
+  void add_scene_channels() {
+    std::map<std::string, uint16_t> schema_of_type;
+    const auto& channels = scene_channels();
+    scene_channel_ids.assign(channels.size(), 0);
+    for (std::size_t i = 0; i < channels.size(); ++i) {
+      Topic* source = nullptr;
+      for (auto& t : topics) {
+        if (t->info.key == channels[i].source) source = t.get();
+      }
+      if (!source) continue;
+      source->derives = true;
+      auto [it, fresh] = schema_of_type.emplace(channels[i].type, 0);
+      if (fresh) {
+        it->second = writer.add_schema(foxglove::schema_name(channels[i].type), "omgidl",
+                                       foxglove::schema_text(channels[i].type));
+      }
+      scene_channel_ids[i] = writer.add_channel(it->second, channels[i].topic, "cdr", {{"derived_from", channels[i].source}});
+    }
   }
 
   ~Impl() {
@@ -156,9 +180,18 @@ struct Recorder::Impl {
           const uint32_t size = ddsi_serdata_size(samples[i]);
           buffer.resize(size);
           ddsi_serdata_to_ser(samples[i], 0, size, buffer.data());
-          writer.write_message(t.channel, now, static_cast<uint64_t>(infos[i].source_timestamp), buffer.data(), size);
+          const auto publish_time = static_cast<uint64_t>(infos[i].source_timestamp);
+          writer.write_message(t.channel, now, publish_time, buffer.data(), size);
           t.messages.fetch_add(1, std::memory_order_relaxed);
           ++total;
+          if (t.derives) {
+            derived.clear();
+            deriver.on_sample(t.info.key, buffer.data(), size, &derived);
+            for (const DerivedMessage& d : derived) {
+              writer.write_message(scene_channel_ids[d.channel], now, publish_time, d.data.data(), d.data.size());
+            }
+            derived_total.fetch_add(derived.size(), std::memory_order_relaxed);
+          }
         }
         ddsi_serdata_unref(samples[i]);
       }
@@ -194,6 +227,10 @@ struct Recorder::Impl {
   std::vector<std::unique_ptr<Topic>> topics;
   std::vector<unsigned char> buffer;
   uint64_t total = 0;
+  SceneDeriver deriver;
+  std::vector<uint16_t> scene_channel_ids;  // MCAP channel per scene_channels() entry (if its source is recorded)
+  std::vector<DerivedMessage> derived;      // reused
+  std::atomic<uint64_t> derived_total{0};
   double cpu_before = 0.0;          // CPU of earlier record() calls (s)
   std::atomic<double> cpu_s{0.0};   // of every record() call so far (s), read by other threads
 };
@@ -220,6 +257,8 @@ void Recorder::run(const std::atomic<bool>& stop_flag, double duration_s, uint64
   impl_->record(stop_flag, thread_stop_, duration_s, max_messages);
   stop();
 }
+
+uint64_t Recorder::derived_messages() const { return impl_->derived_total.load(std::memory_order_relaxed); }
 
 double Recorder::record_thread_cpu_s() const { return impl_->cpu_s.load(std::memory_order_relaxed); }
 

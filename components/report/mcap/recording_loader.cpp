@@ -71,6 +71,8 @@ Recording load_recording(const std::string& path) {
       d = decoders.emplace(m.schema_name, type ? std::make_unique<Decoder>(*type) : nullptr).first;
     }
     Decoder* decoder = d->second.get();
+    // The recorder's derived channels for Foxglove's 3-D panel (foxglove::* schemas): nothing the report reads.
+    if (!decoder && m.schema_name.rfind("foxglove::", 0) == 0) return;
     if (!decoder || !decoder->decode(m.data)) return void(++rec.undecodable);
     const msg::StampHeader& h = decoder->header();
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "mavstack/recorder/mcap_writer.hpp"
+#include "mavstack/recorder/scene_channels.hpp"
 
 namespace mavstack::recorder {
 
@@ -19,6 +20,9 @@ struct RecorderOptions {
   /// Cyclone XML configuration file; empty: $MAVSTACK_CYCLONE_CONFIG, else deploy/cyclonedds/localhost.xml.
   std::string cyclone_config;
   McapWriterOptions mcap;
+  /// Also write the derived channels for Foxglove's 3-D panel (scene_channels.hpp) of the recorded sources.
+  bool scene = true;
+  SceneOptions scene_options;
 };
 
 struct TopicCount {
@@ -36,6 +40,8 @@ struct TopicCount {
 /// Reader QoS follows the topic's effective QoS (deploy/qos/mavstack_profiles.xml): best effort where the
 /// stack's writers are best effort (control, sensor, telemetry), reliable (+ transient local for latched)
 /// elsewhere; deep keep-last histories so that a burst is not dropped by the recorder.
+/// Derived channels (scene_channels.hpp) follow the sample they come from, with its log and publish time;
+/// their channel metadata names it ("derived_from": topic key).
 class Recorder {
  public:
   /// Creates the file and the DDS entities. @throws std::invalid_argument (unknown topic),
@@ -59,8 +65,10 @@ class Recorder {
   uint32_t matched_writers(const std::string& topic_key) const;
   /// Waits until every topic in `topic_keys` has a matched writer; false on timeout.
   bool wait_for_writers(const std::vector<std::string>& topic_keys, double timeout_s) const;
-  /// Messages recorded per topic so far, with matched writers (thread-safe).
+  /// Messages recorded per topic so far, with matched writers (thread-safe). DDS samples only.
   std::vector<TopicCount> counts() const;
+  /// Messages written to the derived channels so far (thread-safe).
+  uint64_t derived_messages() const;
   /// Total bytes the file has once closed (0 before).
   uint64_t file_size() const { return file_size_; }
   /// CPU time (s) the recording loop's thread has used so far: taking samples, deriving the scene channels,
