@@ -279,3 +279,9 @@ set_tests_properties(replay_estimator PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
 add_test(NAME mav_report_flight
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report/report_flight.sh ${mav} ${MAVSTACK_SOURCE_DIR} 131)
 set_tests_properties(mav_report_flight PROPERTIES TIMEOUT 300)
+# Compression changes nothing a reader sees: one lockstep scenario recorded with none, zstd and lz4 chunks
+# decodes to the same messages one by one, and mav report gives the same phase table and plot data.
+add_test(NAME mav_report_compressed_same
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/report/compare_compressed.py ${mav}
+          ${CMAKE_CURRENT_SOURCE_DIR}/report/short.yaml 132 ${CMAKE_CURRENT_BINARY_DIR}/compressed_same)
+set_tests_properties(mav_report_compressed_same PROPERTIES TIMEOUT 600)

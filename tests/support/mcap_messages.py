@@ -1,8 +1,28 @@
-"""Minimal reader of the MCAP files mav's recorder writes (uncompressed chunks), for test scripts.
+"""Minimal reader of the MCAP files mav's recorder writes, for test scripts.
 
 messages(path) yields (topic, log_time_ns, publish_time_ns, data) in file order; data is the CDR sample
-with its 4-byte encapsulation header. header(data) -> (stamp_ns, sample_stamp_ns, seq)."""
+with its 4-byte encapsulation header. header(data) -> (stamp_ns, sample_stamp_ns, seq).
+
+Chunks may be uncompressed, zstd or lz4 (the recorder's default is zstd). They are decompressed with the
+`zstd` and `lz4` command-line tools (Debian packages zstd and lz4, scripts/install-deps.sh): the test
+interpreter need not be Debian's python3, so python3-zstandard may not be importable by it."""
 import struct
+import subprocess
+
+_TOOLS = {"zstd": ["zstd", "-d", "-c", "-q"], "lz4": ["lz4", "-d", "-c", "-q"]}
+
+
+def _decompress(compression, data, size):
+    if compression not in _TOOLS:
+        raise ValueError(f"unsupported MCAP chunk compression '{compression}' (known: zstd, lz4)")
+    try:
+        out = subprocess.run(_TOOLS[compression], input=data, capture_output=True, check=True).stdout
+    except FileNotFoundError as e:
+        raise RuntimeError(f"'{_TOOLS[compression][0]}' not found: install the Debian package "
+                           f"{compression} (scripts/install-deps.sh)") from e
+    if len(out) != size:
+        raise ValueError(f"{compression} chunk: {len(out)} bytes decompressed, {size} expected")
+    return out
 
 
 def messages(path):
@@ -11,7 +31,7 @@ def messages(path):
         raise ValueError(f"{path}: not an MCAP file")
     channels = {}
 
-    def records(p, end):
+    def records(b, p, end):
         while end - p >= 9:
             op, length = b[p], struct.unpack_from("<Q", b, p + 1)[0]
             body = p + 9
@@ -24,15 +44,21 @@ def messages(path):
             elif op == 0x05:  # message: channel, sequence, log time, publish time, data
                 cid, _, log, pub = struct.unpack_from("<HIQQ", b, body)
                 yield channels.get(cid, str(cid)), log, pub, b[body + 22:body + length]
-            elif op == 0x06:  # chunk: start, end, size, crc, compression, records
+            elif op == 0x06:  # chunk: start, end, uncompressed size, crc, compression, records
+                uncompressed = struct.unpack_from("<Q", b, body + 16)[0]
                 q = body + 28
                 n = struct.unpack_from("<I", b, q)[0]
+                compression = b[q + 4:q + 4 + n].decode()
                 q += 4 + n
                 size = struct.unpack_from("<Q", b, q)[0]
-                yield from records(q + 8, q + 8 + size)
+                if compression:
+                    inner = _decompress(compression, b[q + 8:q + 8 + size], uncompressed)
+                    yield from records(inner, 0, len(inner))
+                else:
+                    yield from records(b, q + 8, q + 8 + size)
             p = body + length
 
-    yield from records(8, len(b))
+    yield from records(b, 8, len(b))
 
 
 def header(data):
