@@ -9,12 +9,12 @@ target_link_libraries(mavstack_mcap PRIVATE PkgConfig::ZSTD PkgConfig::LZ4)
 
 # Foxglove's 3-D panel schemas (idl/foxglove/) and the flight scene derived from recorded quantities: pure
 # C++/Eigen (the schema texts are compiled in).
-set(foxglove_idl_dir ${MAVSTACK_SOURCE_DIR}/idl/foxglove)
+set(foxglove_idl_dirs ${MAVSTACK_SOURCE_DIR}/idl/foxglove ${MAVSTACK_SOURCE_DIR}/idl/scene)
 set(foxglove_idl_cpp ${CMAKE_CURRENT_BINARY_DIR}/gen/foxglove_idl.cpp)
-file(GLOB foxglove_idl_files CONFIGURE_DEPENDS ${foxglove_idl_dir}/*.idl)
+file(GLOB foxglove_idl_files CONFIGURE_DEPENDS ${MAVSTACK_SOURCE_DIR}/idl/foxglove/*.idl ${MAVSTACK_SOURCE_DIR}/idl/scene/*.idl)
 add_custom_command(
   OUTPUT ${foxglove_idl_cpp}
-  COMMAND ${CMAKE_COMMAND} -DIDL_DIR=${foxglove_idl_dir} -DOUT=${foxglove_idl_cpp}
+  COMMAND ${CMAKE_COMMAND} "-DIDL_DIRS=${foxglove_idl_dirs}" -DOUT=${foxglove_idl_cpp}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_foxglove_idl.cmake
   DEPENDS ${foxglove_idl_files} ${CMAKE_CURRENT_SOURCE_DIR}/embed_foxglove_idl.cmake
   COMMENT "embedding idl/foxglove"

@@ -1,6 +1,7 @@
 # The recorder end to end: `mav record` (Cyclone DDS) records a real-time flight of the stack (Fast DDS);
-# @mcap/core, @foxglove/omgidl-parser and @foxglove/omgidl-serialization (pinned, `npm ci` here once) read
-# the file: complete after SIGINT, readable up to its last chunk after SIGKILL.
+# @mcap/core with @mcap/support's decompressors, @foxglove/omgidl-parser and @foxglove/omgidl-serialization
+# (pinned, `npm ci` here once) read the files (zstd and lz4): complete after SIGINT, readable up to the last
+# chunk after SIGKILL, derived Foxglove channels equal to their samples, the shipped layout resolvable.
 find_program(NODE node)
 find_program(NPM npm)
 # A missing node or npm is passed on as NODE-NOTFOUND/NPM-NOTFOUND: run.sh then fails with a clear message.

@@ -251,6 +251,8 @@ if (opt.scene) {
     "mavstack/scene/tf/truth": "foxglove::FrameTransform", "mavstack/scene/tf/estimate": "foxglove::FrameTransform",
     "mavstack/scene/reference": "foxglove::SceneUpdate", "mavstack/scene/trajectory": "foxglove::SceneUpdate",
     "mavstack/scene/trajectory_poses": "foxglove::PosesInFrame", "mavstack/scene/vehicle": "foxglove::SceneUpdate",
+    "mavstack/scene/tracking_error": "mavstack::scene::ErrorVector",
+    "mavstack/scene/estimator_error": "mavstack::scene::ErrorVector",
   };
   for (const [topic, schema] of Object.entries(want)) {
     const ch = [...channels.values()].find((c) => c.topic === topic);
@@ -288,6 +290,25 @@ if (opt.scene) {
   sameStamp("mavstack/scene/reference", "mavstack/controller_reference",
     { stamp: (m) => ns(m.entities[0].timestamp), get: (m) => { const p = m.entities[0].spheres[0].pose.position; return [p.x, p.y, p.z]; } },
     (s) => [...s.p_ref_W]);
+  // Error channels: the difference of the two topics' samples of their stamp (exactly, as doubles).
+  const truthAt = byStamp("mavstack/ground_truth");
+  const pairs = [
+    ["mavstack/scene/tracking_error", byStamp("mavstack/controller_reference"),
+      (g, r) => g.p_W.map((v, i) => v - r.p_ref_W[i]), () => [0, 0, 0]],
+    ["mavstack/scene/estimator_error", byStamp("mavstack/vehicle_state"),
+      (g, v) => v.p_W.map((x, i) => x - g.p_W[i]), (g, v) => [0, 1, 2].map((i) => 3 * Math.sqrt(v.covariance_diag[i]))],
+  ];
+  for (const [topic, other, error, bound] of pairs) {
+    let n = 0, bad = 0;
+    for (const m of decodedByTopic.get(topic) ?? []) {
+      const g = truthAt.get(m.stamp_ns), o = other.get(m.stamp_ns);
+      if (!g || !o) { bad++; continue; }
+      n++;
+      const e = error(g, o), b = bound(g, o);
+      if ([...m.error_W].some((v, i) => v !== e[i]) || [...m.bound_W].some((v, i) => v !== b[i])) bad++;
+    }
+    check(n > 0 && bad === 0, `${topic}: error and bound from the two samples of its stamp`, `${n} compared, ${bad} differ`);
+  }
   const trajectories = decodedByTopic.get("mavstack/trajectory") ?? [];
   const scenes = decodedByTopic.get("mavstack/scene/trajectory") ?? [];
   const poses = decodedByTopic.get("mavstack/scene/trajectory_poses") ?? [];

@@ -6,7 +6,8 @@
 #     without the registry), (b) records a short flight with two recorders at once, zstd (the default) and
 #     lz4 chunks, and stops them with SIGINT: each file must be complete (summary, indexes), every message
 #     must decode with its channel's schema alone, and the derived Foxglove channels must carry the
-#     recorded values, (c) records the flight again (zstd) and kills the recorder with SIGKILL mid-flight:
+#     recorded values, and every topic and message path of deploy/foxglove/mavstack-flight.json must resolve
+#     in the zstd file (check_layout.mjs), (c) records the flight again (zstd) and kills the recorder with SIGKILL mid-flight:
 #     the file must stay readable by the stream reader up to its last chunk.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -76,6 +77,9 @@ for c in zstd lz4; do
     --compression "$c" --scene --expect "$loop_topics,trajectory,status" \
     --seq status:pid,trajectory,trajectory_request,trajectory_reply || { failed=1; tail -12 "$tmp/fly1.log"; }
 done
+
+echo "== the shipped Foxglove layout names only what the recording has"
+"$node" "$here/check_layout.mjs" "$here/../../deploy/foxglove/mavstack-flight.json" "$tmp/clean.mcap" | grep -v '^PASS' || failed=1
 
 echo "== kill -9 mid-flight: readable up to the last chunk"
 start_recorder "$tmp/killed.mcap" "$tmp/killed.log"

@@ -27,6 +27,8 @@ def stamp_of(topic, data):
     """Stamp (ns) a message refers to: its header, or the Foxglove message's own timestamp."""
     if not topic.startswith("mavstack/scene/"):
         return mcap_messages.header(data)[0]
+    if topic.endswith("_error"):  # mavstack::scene::ErrorVector: stamp_ns first
+        return struct.unpack_from("<Q", data, 4)[0]
     if topic.startswith("mavstack/scene/tf/") or topic == "mavstack/scene/trajectory_poses":
         sec, nsec = struct.unpack_from("<II", data, 4)  # FrameTransform, PosesInFrame: timestamp first
     else:

@@ -126,6 +126,19 @@ foxglove::SceneUpdate reference_scene(std::uint64_t stamp_ns, const Eigen::Vecto
   return u;
 }
 
+foxglove::ErrorVector error_vector(std::uint64_t stamp_ns, const Eigen::Vector3d& value, const Eigen::Vector3d& reference,
+                                   const Eigen::Vector3d& bound) {
+  foxglove::ErrorVector e;
+  e.stamp_ns = stamp_ns;
+  const Eigen::Vector3d d = value - reference;
+  for (int i = 0; i < 3; ++i) {
+    e.error_W[i] = d[i];
+    e.bound_W[i] = bound[i];
+  }
+  e.norm_m = d.norm();
+  return e;
+}
+
 foxglove::SceneUpdate vehicle_scene(std::uint64_t stamp_ns, double arm_length) {
   foxglove::SceneUpdate u;
   for (const auto& [frame, color] : {std::pair{kTruthFrame, kTruthColor}, std::pair{kEstimateFrame, kEstimateColor}}) {

@@ -207,7 +207,18 @@ std::vector<std::uint8_t> serialize(const SceneUpdate& m) {
   return w.take();
 }
 
-std::string schema_name(std::string_view type) { return "foxglove::" + std::string(type); }
+std::vector<std::uint8_t> serialize(const ErrorVector& m) {
+  CdrWriter w;
+  w.put(m.stamp_ns);
+  for (double v : m.error_W) w.put(v);
+  w.put(m.norm_m);
+  for (double v : m.bound_W) w.put(v);
+  return w.take();
+}
+
+std::string schema_name(std::string_view type) {
+  return type == "ErrorVector" ? "mavstack::scene::ErrorVector" : "foxglove::" + std::string(type);
+}
 
 std::string schema_text(std::string_view type) {
   std::vector<std::string> done;

@@ -143,20 +143,24 @@ struct Recorder::Impl {
   void add_scene_channels() {
     std::map<std::string, uint16_t> schema_of_type;
     const auto& channels = scene_channels();
-    scene_channel_ids.assign(channels.size(), 0);
+    scene_channel_ids.assign(channels.size(), kNoChannel);
     for (std::size_t i = 0; i < channels.size(); ++i) {
       Topic* source = nullptr;
+      Topic* second = nullptr;
       for (auto& t : topics) {
         if (t->info.key == channels[i].source) source = t.get();
+        if (t->info.key == channels[i].second_source) second = t.get();
       }
-      if (!source) continue;
+      if (!source || (!channels[i].second_source.empty() && !second)) continue;
       source->derives = true;
+      if (second) second->derives = true;
       auto [it, fresh] = schema_of_type.emplace(channels[i].type, 0);
       if (fresh) {
         it->second = writer.add_schema(foxglove::schema_name(channels[i].type), "omgidl",
                                        foxglove::schema_text(channels[i].type));
       }
-      scene_channel_ids[i] = writer.add_channel(it->second, channels[i].topic, "cdr", {{"derived_from", channels[i].source}});
+      const std::string from = channels[i].source + (second ? "," + channels[i].second_source : "");
+      scene_channel_ids[i] = writer.add_channel(it->second, channels[i].topic, "cdr", {{"derived_from", from}});
     }
   }
 
@@ -188,9 +192,10 @@ struct Recorder::Impl {
             derived.clear();
             deriver.on_sample(t.info.key, buffer.data(), size, &derived);
             for (const DerivedMessage& d : derived) {
+              if (scene_channel_ids[d.channel] == kNoChannel) continue;  // a source of it is not recorded
               writer.write_message(scene_channel_ids[d.channel], now, publish_time, d.data.data(), d.data.size());
+              derived_total.fetch_add(1, std::memory_order_relaxed);
             }
-            derived_total.fetch_add(derived.size(), std::memory_order_relaxed);
           }
         }
         ddsi_serdata_unref(samples[i]);
@@ -228,6 +233,7 @@ struct Recorder::Impl {
   std::vector<unsigned char> buffer;
   uint64_t total = 0;
   SceneDeriver deriver;
+  static constexpr uint16_t kNoChannel = 0xFFFF;
   std::vector<uint16_t> scene_channel_ids;  // MCAP channel per scene_channels() entry (if its source is recorded)
   std::vector<DerivedMessage> derived;      // reused
   std::atomic<uint64_t> derived_total{0};

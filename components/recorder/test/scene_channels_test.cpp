@@ -2,6 +2,8 @@
 // trajectory gives its scene and poses, undecodable bytes give nothing and are counted.
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
 #include <cstring>
 
 #include "mavstack/msg/control.h"
@@ -108,6 +110,64 @@ TEST(SceneChannels, TrajectoryGivesSceneAndPoses) {
   EXPECT_EQ(r.get<double>(), 1.0);
   EXPECT_EQ(r.get<double>(), 2.0);
   EXPECT_EQ(r.get<double>(), 1.0);
+}
+
+// Truth and reference of one stamp give one tracking error, in either arrival order; estimate and truth
+// one estimator error with the 3-sigma bound of the position variances.
+TEST(SceneChannels, ErrorChannelsPairTheSamplesOfOneStamp) {
+  for (const bool truth_first : {true, false}) {
+    recorder::SceneDeriver deriver;
+    std::vector<DerivedMessage> out;
+    msg::GroundTruth g;
+    g.header().stamp_ns(40'000'000);
+    g.p_W({1.0, 2.0, 3.0});
+    g.q_WB({1.0, 0.0, 0.0, 0.0});
+    msg::ControllerReference r;
+    r.header().stamp_ns(40'000'000);
+    r.p_ref_W({1.5, 2.0, 2.0});
+    msg::VehicleState v;
+    v.header().stamp_ns(40'000'000);
+    v.p_W({1.0, 2.5, 3.0});
+    v.q_WB({1.0, 0.0, 0.0, 0.0});
+    std::array<double, 15> cov{};
+    cov[0] = 0.04;
+    cov[1] = 0.09;
+    cov[2] = 0.16;
+    v.covariance_diag(cov);
+    const auto gb = cdr(g), rb = cdr(r), vb = cdr(v);
+    if (truth_first) deriver.on_sample("ground_truth", gb.data(), gb.size(), &out);
+    deriver.on_sample("controller_reference", rb.data(), rb.size(), &out);
+    deriver.on_sample("vehicle_state", vb.data(), vb.size(), &out);
+    if (!truth_first) deriver.on_sample("ground_truth", gb.data(), gb.size(), &out);
+    int tracking = 0, estimator = 0;
+    for (const DerivedMessage& m : out) {
+      if (m.channel != channel_index("mavstack/scene/tracking_error") &&
+          m.channel != channel_index("mavstack/scene/estimator_error")) {
+        continue;
+      }
+      const bool is_tracking = m.channel == channel_index("mavstack/scene/tracking_error");
+      (is_tracking ? tracking : estimator)++;
+      Reader rd{m.data};
+      EXPECT_EQ(rd.get<std::uint64_t>(), 40'000'000u);
+      const double e[3] = {rd.get<double>(), rd.get<double>(), rd.get<double>()};
+      const double norm = rd.get<double>();
+      const double b[3] = {rd.get<double>(), rd.get<double>(), rd.get<double>()};
+      if (is_tracking) {  // truth - reference
+        EXPECT_EQ(e[0], -0.5);
+        EXPECT_EQ(e[1], 0.0);
+        EXPECT_EQ(e[2], 1.0);
+        EXPECT_EQ(b[0], 0.0);
+      } else {            // estimate - truth, 3 sigma
+        EXPECT_EQ(e[1], 0.5);
+        EXPECT_DOUBLE_EQ(b[0], 0.6);
+        EXPECT_DOUBLE_EQ(b[1], 0.9);
+        EXPECT_DOUBLE_EQ(b[2], 1.2);
+      }
+      EXPECT_DOUBLE_EQ(norm, std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]));
+    }
+    EXPECT_EQ(tracking, 1) << (truth_first ? "truth first" : "truth last");
+    EXPECT_EQ(estimator, 1) << (truth_first ? "truth first" : "truth last");
+  }
 }
 
 // Bytes that are not a sample of the topic's type derive nothing and are counted; other topics are ignored.

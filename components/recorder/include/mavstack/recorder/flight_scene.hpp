@@ -57,6 +57,10 @@ foxglove::PosesInFrame trajectory_poses(std::uint64_t stamp_ns, const trajectory
 /// Entity "reference" in W: a sphere at the controller's reference position and an arrow along its yaw.
 foxglove::SceneUpdate reference_scene(std::uint64_t stamp_ns, const Eigen::Vector3d& p_ref_W, double yaw_ref);
 
+/// value - reference per axis, its norm, and a per-axis bound (0: none).
+foxglove::ErrorVector error_vector(std::uint64_t stamp_ns, const Eigen::Vector3d& value, const Eigen::Vector3d& reference,
+                                   const Eigen::Vector3d& bound);
+
 /// Entities "vehicle" and "vehicle_estimate", locked to those frames: a flat body and an arrow along x_B
 /// (the heading), opaque for the truth, translucent for the estimate. `arm_length` sets their size (m).
 foxglove::SceneUpdate vehicle_scene(std::uint64_t stamp_ns, double arm_length);

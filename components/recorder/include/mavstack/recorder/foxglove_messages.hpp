@@ -125,12 +125,22 @@ struct SceneUpdate {
   std::vector<SceneEntity> entities;
 };
 
+/// The recorder's own derived schema (idl/scene/ErrorVector.idl, "mavstack::scene::ErrorVector").
+struct ErrorVector {
+  std::uint64_t stamp_ns{0};
+  double error_W[3]{0.0, 0.0, 0.0};
+  double norm_m{0.0};
+  double bound_W[3]{0.0, 0.0, 0.0};
+};
+
 /// CDR bytes (encapsulation header included) of one message.
 std::vector<std::uint8_t> serialize(const FrameTransform& message);
 std::vector<std::uint8_t> serialize(const PosesInFrame& message);
 std::vector<std::uint8_t> serialize(const SceneUpdate& message);
+std::vector<std::uint8_t> serialize(const ErrorVector& message);
 
-/// The schema name of a root type, e.g. "foxglove::FrameTransform" (see the file comment).
+/// The schema name of a root type, e.g. "foxglove::FrameTransform" (see the file comment);
+/// "mavstack::scene::ErrorVector" for the recorder's own.
 std::string schema_name(std::string_view type);
 /// Self-contained OMG IDL of `type` ("FrameTransform", "PosesInFrame", "SceneUpdate", ...): its
 /// idl/foxglove file after the files it includes, each once, preprocessor lines removed (an MCAP

@@ -10,6 +10,10 @@
 //   mavstack/scene/trajectory       foxglove::SceneUpdate       trajectory            each trajectory
 //   mavstack/scene/trajectory_poses foxglove::PosesInFrame      trajectory            each trajectory
 //   mavstack/scene/vehicle          foxglove::SceneUpdate       ground_truth          once (frame-locked)
+//   mavstack/scene/tracking_error   mavstack::scene::ErrorVector ground_truth - controller_reference, 50 Hz
+//   mavstack/scene/estimator_error  mavstack::scene::ErrorVector vehicle_state - ground_truth, 50 Hz, 3 sigma
+// The error channels pair the two topics' samples of one stamp (the decimated windows' first stamps, the
+// same on every 1 kHz topic of a step); a window whose sample of either topic was not recorded has none.
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -29,6 +33,7 @@ struct SceneChannel {
   std::string topic;        // MCAP channel topic
   std::string type;         // Foxglove type, e.g. "FrameTransform" (schema "foxglove::FrameTransform")
   std::string source;       // topic key it is derived from (idl/topics.yaml)
+  std::string second_source;  // ... and the other one an error channel pairs it with (empty: none)
 };
 
 /// Every derived channel, in a fixed order (the index is DerivedMessage::channel).
