@@ -62,7 +62,7 @@ target_compile_definitions(mavstack_recorder PRIVATE MAVSTACK_SOURCE_DIR="${MAVS
 if(MAVSTACK_BUILD_TESTS)
   add_executable(mcap_writer_test test/mcap_writer_test.cpp)
   target_link_libraries(mcap_writer_test PRIVATE mavstack::mcap PkgConfig::ZSTD PkgConfig::LZ4 GTest::gtest_main)
-  gtest_discover_tests(mcap_writer_test)
+  gtest_discover_tests(mcap_writer_test TEST_PREFIX "mcap.")
   add_executable(foxglove_scene_test test/flight_scene_test.cpp test/scene_channels_test.cpp)
   target_link_libraries(foxglove_scene_test PRIVATE mavstack::scene_channels mavstack::foxglove_scene mavstack::idl
                                                     mavstack::trajectory_msg GTest::gtest_main)

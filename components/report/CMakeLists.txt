@@ -14,5 +14,5 @@ if(MAVSTACK_BUILD_TESTS)
   add_executable(report_test test/report_test.cpp)
   target_link_libraries(report_test PRIVATE mavstack::report_loader mavstack::report mavstack::mcap mavstack::idl
                                             mavstack::common GTest::gtest_main)
-  gtest_discover_tests(report_test)
+  gtest_discover_tests(report_test TEST_PREFIX "report.")
 endif()
