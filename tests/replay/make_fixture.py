@@ -20,7 +20,8 @@ def record(op, body):
 
 
 def main():
-    imu = b'\x00\x01\x00\x00' + bytes(24 + 6 * 8)  # CDR LE encapsulation, header, gyro_B, accel_B: all zero
+    # CDR LE encapsulation, header, gyro_B, accel_B, lockstep_attempt (uint16), lockstep_call (octet): all zero
+    imu = b'\x00\x01\x00\x00' + bytes(24 + 6 * 8 + 2 + 1)
     out = MAGIC + record(0x01, s('') + s('make_fixture.py'))
     out += record(0x03, struct.pack('<H', 1) + s('mavstack::msg::ImuSample') + s('omgidl') + s(''))
     out += record(0x03, struct.pack('<H', 2) + s('other::Thing') + s('omgidl') + s(''))
