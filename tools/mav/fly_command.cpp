@@ -74,7 +74,8 @@ std::vector<std::string> checked_overrides(const scenario::Scenario& s, bool rec
 int usage() {
   std::fprintf(stderr,
                "usage: mav fly SCENARIO.yaml [--deploy DEPLOY.yaml] [--domain N] [--record FILE.mcap] [--json] [--check]\n"
-               "               [--lockstep '{retries: 0, ...}']\n"
+               "               [--lockstep '{retries: 0, ...}'] [--compression none|lz4|zstd]\n"
+               "  --compression  of the recording's chunks (default zstd)\n"
                "  --check     validate the scenario, its trajectory files and its deployment with the overrides; fly nothing\n"
                "  --lockstep  the lockstep protocol's settings, laid over the scenario's and the deployment's\n");
   return kExitUsage;
@@ -82,7 +83,7 @@ int usage() {
 }  // namespace
 
 int run_fly(const std::vector<std::string>& args, const std::atomic<bool>& stop) {
-  std::string deploy_override, domain_text, record_path;
+  std::string deploy_override, domain_text, record_path, compression = "zstd";
   bool json = false, check_only = false;
   std::vector<std::string> files, lockstep_texts;
   try {
@@ -93,11 +94,19 @@ int run_fly(const std::vector<std::string>& args, const std::atomic<bool>& stop)
                 .flag("--json", &json)
                 .flag("--check", &check_only)
                 .values("--lockstep", &lockstep_texts)
+                .value("--compression", &compression)
                 .parse(args);
   } catch (const UsageError&) {
     return usage();
   }
   if (files.size() != 1) return usage();
+  recorder::McapCompression record_compression{};
+  try {
+    record_compression = recorder::parse_mcap_compression(compression);
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "mav fly: --compression: %s\n", e.what());
+    return kExitUsage;
+  }
   const std::string& file = files[0];
   scenario::Scenario scenario;
   try {
@@ -188,6 +197,7 @@ int run_fly(const std::vector<std::string>& args, const std::atomic<bool>& stop)
   if (!record_path.empty()) {
     recorder::RecorderOptions ro;
     ro.domain_id = domain;
+    ro.mcap.compression = record_compression;
     rec = std::make_unique<recorder::Recorder>(record_path, ro);
     rec->start();
   }
@@ -329,9 +339,10 @@ int run_fly(const std::vector<std::string>& args, const std::atomic<bool>& stop)
     rec->stop();
     std::uint64_t total = 0;
     for (const auto& c : rec->counts()) total += c.messages;
-    std::fprintf(stderr, "[info] [fly] recorded %llu messages on %zu topics to %s (%llu bytes)\n",
+    std::fprintf(stderr, "[info] [fly] recorded %llu messages on %zu topics to %s (%llu bytes, %s; recorder thread CPU %.3f s)\n",
                  static_cast<unsigned long long>(total), rec->counts().size(), record_path.c_str(),
-                 static_cast<unsigned long long>(rec->file_size()));
+                 static_cast<unsigned long long>(rec->file_size()), recorder::compression_name(record_compression),
+                 rec->record_thread_cpu_s());
   }
   kill(launcher, SIGTERM);
   int status = 0;

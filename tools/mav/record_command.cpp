@@ -14,7 +14,9 @@
 namespace mavstack::tools {
 namespace {
 int usage() {
-  std::fprintf(stderr, "usage: mav record FILE.mcap [--domain N] [--topics a,b,...] [--duration S] [--count N]\n");
+  std::fprintf(stderr,
+               "usage: mav record FILE.mcap [--domain N] [--topics a,b,...] [--duration S] [--count N]\n"
+               "                  [--compression none|lz4|zstd]   (chunks; default zstd)\n");
   return kExitUsage;
 }
 
@@ -53,6 +55,14 @@ int run_record(const std::vector<std::string>& args, const std::atomic<bool>& st
                           }
                           count = *x;
                         })
+                .option("--compression", 1,
+                        [&](const std::vector<std::string>& v) {
+                          try {
+                            options.mcap.compression = recorder::parse_mcap_compression(v[0]);
+                          } catch (const std::invalid_argument& e) {
+                            throw std::invalid_argument(std::string("--compression: ") + e.what());
+                          }
+                        })
                 .parse(args);
   } catch (const UsageError&) {
     return usage();
@@ -81,8 +91,11 @@ int run_record(const std::vector<std::string>& args, const std::atomic<bool>& st
                 static_cast<unsigned long long>(c.messages), c.writers_total);
     total += c.messages;
   }
-  std::printf("total %llu messages, %llu bytes in %s, recorder CPU %.3f s\n", static_cast<unsigned long long>(total),
-              static_cast<unsigned long long>(rec->file_size()), file.c_str(), cpu);
+  std::printf("derived %llu messages on the scene channels (mavstack/scene/...)\n",
+              static_cast<unsigned long long>(rec->derived_messages()));
+  std::printf("total %llu messages, %llu bytes in %s (%s), recorder CPU %.3f s (recording thread %.3f s)\n",
+              static_cast<unsigned long long>(total), static_cast<unsigned long long>(rec->file_size()), file.c_str(),
+              recorder::compression_name(options.mcap.compression), cpu, rec->record_thread_cpu_s());
   return 0;
 }
 }  // namespace mavstack::tools

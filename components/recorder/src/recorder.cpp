@@ -16,12 +16,19 @@
 #include "mavstack/dds/participant.hpp"
 #include "mavstack/dds/topic_catalog.hpp"
 #include "mavstack/msg/type_table.hpp"
+#include "mavstack/recorder/foxglove_messages.hpp"
 
 // gen/cyclone_descriptors.c: every descriptor idlc generated, null-terminated.
 extern "C" const dds_topic_descriptor_t* const mavstack_recorder_cyclone_descriptors[];
 
 namespace mavstack::recorder {
 namespace {
+double thread_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
+}
+
 uint64_t realtime_ns() {
   timespec ts{};
   clock_gettime(CLOCK_REALTIME, &ts);
@@ -86,10 +93,11 @@ struct Recorder::Impl {
     dds::TopicInfo info;
     dds_entity_t reader = 0;
     uint16_t channel = 0;
+    bool derives = false;  // a source of derived channels
     std::atomic<uint64_t> messages{0};
   };
 
-  Impl(const std::string& path, const RecorderOptions& options) : writer(path, options.mcap) {
+  Impl(const std::string& path, const RecorderOptions& options) : writer(path, options.mcap), deriver(options.scene_options) {
     const auto& catalog = dds::TopicCatalog::builtin();
     std::vector<const dds::TopicInfo*> selected;
     if (options.topics.empty()) {
@@ -129,6 +137,32 @@ struct Recorder::Impl {
       check(dds_waitset_attach(waitset, cond, static_cast<dds_attach_t>(topics.size())), "waitset attach");
       topics.push_back(std::move(t));
     }
+    if (options.scene) add_scene_channels();
+  }
+
+  // One channel per derived channel whose source is recorded, one schema per Foxglove type.
+  void add_scene_channels() {
+    std::map<std::string, uint16_t> schema_of_type;
+    const auto& channels = scene_channels();
+    scene_channel_ids.assign(channels.size(), kNoChannel);
+    for (std::size_t i = 0; i < channels.size(); ++i) {
+      Topic* source = nullptr;
+      Topic* second = nullptr;
+      for (auto& t : topics) {
+        if (t->info.key == channels[i].source) source = t.get();
+        if (t->info.key == channels[i].second_source) second = t.get();
+      }
+      if (!source || (!channels[i].second_source.empty() && !second)) continue;
+      source->derives = true;
+      if (second) second->derives = true;
+      auto [it, fresh] = schema_of_type.emplace(channels[i].type, 0);
+      if (fresh) {
+        it->second = writer.add_schema(foxglove::schema_name(channels[i].type), "omgidl",
+                                       foxglove::schema_text(channels[i].type));
+      }
+      const std::string from = channels[i].source + (second ? "," + channels[i].second_source : "");
+      scene_channel_ids[i] = writer.add_channel(it->second, channels[i].topic, "cdr", {{"derived_from", from}});
+    }
   }
 
   ~Impl() {
@@ -151,9 +185,19 @@ struct Recorder::Impl {
           const uint32_t size = ddsi_serdata_size(samples[i]);
           buffer.resize(size);
           ddsi_serdata_to_ser(samples[i], 0, size, buffer.data());
-          writer.write_message(t.channel, now, static_cast<uint64_t>(infos[i].source_timestamp), buffer.data(), size);
+          const auto publish_time = static_cast<uint64_t>(infos[i].source_timestamp);
+          writer.write_message(t.channel, now, publish_time, buffer.data(), size);
           t.messages.fetch_add(1, std::memory_order_relaxed);
           ++total;
+          if (t.derives) {
+            derived.clear();
+            deriver.on_sample(t.info.key, buffer.data(), size, &derived);
+            for (const DerivedMessage& d : derived) {
+              if (scene_channel_ids[d.channel] == kNoChannel) continue;  // a source of it is not recorded
+              writer.write_message(scene_channel_ids[d.channel], now, publish_time, d.data.data(), d.data.size());
+              derived_total.fetch_add(1, std::memory_order_relaxed);
+            }
+          }
         }
         ddsi_serdata_unref(samples[i]);
       }
@@ -164,6 +208,7 @@ struct Recorder::Impl {
   void record(const std::atomic<bool>& stop_a, const std::atomic<bool>& stop_b, double duration_s,
               uint64_t max_messages) {
     const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(duration_s);
+    const double cpu0 = thread_cpu_s();
     std::vector<dds_attach_t> triggered(topics.size());
     while (!stop_a.load() && !stop_b.load()) {
       if (duration_s > 0.0 && std::chrono::steady_clock::now() >= until) break;
@@ -174,10 +219,13 @@ struct Recorder::Impl {
         drain(*topics[static_cast<std::size_t>(triggered[static_cast<std::size_t>(i)])]);
       }
       writer.flush_if_older(realtime_ns());
+      cpu_s.store(cpu_before + thread_cpu_s() - cpu0, std::memory_order_relaxed);
     }
     if (max_messages == 0 || total < max_messages) {
       for (auto& t : topics) drain(*t);  // what arrived before the stop
     }
+    cpu_before += thread_cpu_s() - cpu0;
+    cpu_s.store(cpu_before, std::memory_order_relaxed);
   }
 
   McapWriter writer;
@@ -185,6 +233,13 @@ struct Recorder::Impl {
   std::vector<std::unique_ptr<Topic>> topics;
   std::vector<unsigned char> buffer;
   uint64_t total = 0;
+  SceneDeriver deriver;
+  static constexpr uint16_t kNoChannel = 0xFFFF;
+  std::vector<uint16_t> scene_channel_ids;  // MCAP channel per scene_channels() entry (if its source is recorded)
+  std::vector<DerivedMessage> derived;      // reused
+  std::atomic<uint64_t> derived_total{0};
+  double cpu_before = 0.0;          // CPU of earlier record() calls (s)
+  std::atomic<double> cpu_s{0.0};   // of every record() call so far (s), read by other threads
 };
 
 Recorder::Recorder(const std::string& mcap_path, const RecorderOptions& options)
@@ -210,11 +265,17 @@ void Recorder::run(const std::atomic<bool>& stop_flag, double duration_s, uint64
   stop();
 }
 
+uint64_t Recorder::derived_messages() const { return impl_->derived_total.load(std::memory_order_relaxed); }
+
+double Recorder::record_thread_cpu_s() const { return impl_->cpu_s.load(std::memory_order_relaxed); }
+
 void Recorder::stop() {
   thread_stop_ = true;
   if (thread_.joinable()) thread_.join();
   if (!impl_->writer.is_open()) return;
-  impl_->writer.close();
+  const double cpu0 = thread_cpu_s();
+  impl_->writer.close();  // the last chunk is compressed here: counted as the recorder's work
+  impl_->cpu_s.store(impl_->cpu_before + thread_cpu_s() - cpu0, std::memory_order_relaxed);
   file_size_ = impl_->writer.bytes_written();
   final_counts_ = counts();
   // Participant gone before the file is reported: a later process on this domain starts clean.
