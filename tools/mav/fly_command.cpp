@@ -118,7 +118,7 @@ int run_fly(const std::vector<std::string>& args, const std::atomic<bool>& stop)
   if (!deploy_override.empty()) scenario.deployment = deploy_override;
   try {
     runtime::ClockSettings check;  // bad settings are this command line's error, before anything starts
-    for (const auto& t : lockstep_texts) runtime::apply_clock_options("", t, &check);
+    runtime::apply_clock_options("", lockstep_texts, &check);
   } catch (const config::ConfigError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kExitUsage;

@@ -90,10 +90,7 @@ int run_launch(const std::vector<std::string>& args, const std::atomic<bool>& st
     std::vector<const runtime::ProcessSpec*> specs;
     for (const auto& p : deployment.processes) specs.push_back(&p.spec);
     runtime::check_overrides_applied(overrides, specs);
-    for (auto& p : deployment.processes) {
-      runtime::apply_clock_options(clock_text, "", &p.spec.clock);
-      for (const auto& t : lockstep_texts) runtime::apply_clock_options("", t, &p.spec.clock);
-    }
+    for (auto& p : deployment.processes) runtime::apply_clock_options(clock_text, lockstep_texts, &p.spec.clock);
   } catch (const config::ConfigError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kExitUsage;

@@ -151,6 +151,7 @@ int cmd_run(const std::vector<std::string>& args) {
   try {
     spec = mavstack::runtime::load_process_file(files[0], mavstack::runtime::builtin_registry(), overrides);
     mavstack::runtime::check_overrides_applied(overrides, {&spec});
+    mavstack::runtime::apply_clock_options(clock_text, lockstep_texts, &spec.clock);
   } catch (const mavstack::config::ConfigError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kExitUsage;
@@ -163,16 +164,6 @@ int cmd_run(const std::vector<std::string>& args) {
   if (priority >= 0) spec.realtime_priority = priority;
   if (!cpus.empty()) spec.cpus = cpus;
   if (observers >= 0) spec.observers = observers;
-  try {
-    mavstack::runtime::apply_clock_options(clock_text, "", &spec.clock);
-    for (const auto& t : lockstep_texts) mavstack::runtime::apply_clock_options("", t, &spec.clock);
-  } catch (const mavstack::config::ConfigError& e) {
-    std::fprintf(stderr, "%s\n", e.what());
-    return kExitUsage;
-  } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "mav run: %s\n", e.what());
-    return kExitUsage;
-  }
   install_signal_handlers();
   try {
     const auto result = mavstack::runtime::run_process(spec, g_stop);

@@ -1,7 +1,5 @@
 #include "mavstack/allocation/geometry_registry.hpp"
 
-#include <dlfcn.h>
-
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
@@ -13,6 +11,7 @@
 #include "geometries/octo_x.hpp"
 #include "geometries/quad_plus.hpp"
 #include "geometries/quad_x.hpp"
+#include "mavstack/common/plugin_library.hpp"
 #include "mavstack/config/config_node.hpp"
 #include "mavstack/vehicle/vehicle_description.hpp"
 
@@ -26,11 +25,6 @@ bool is_identifier(const std::string& text) {
   return std::all_of(text.begin(), text.end(), [](char c) {
     return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_';
   });
-}
-
-std::string dl_error() {
-  const char* text = dlerror();
-  return text != nullptr ? text : "unknown dlerror";
 }
 
 }  // namespace
@@ -83,40 +77,13 @@ std::unique_ptr<Geometry> GeometryRegistry::create(const GeometryParams& params)
 }
 
 void GeometryRegistry::load_library(const std::string& path) {
-  std::error_code error;
-  const std::string canonical = std::filesystem::weakly_canonical(path, error).string();
-  const std::string key = error ? path : canonical;
-  if (std::find(libraries_.begin(), libraries_.end(), key) != libraries_.end()) {
-    return;
-  }
-  // RTLD_LOCAL: one plugin's symbols do not resolve another's (both use the host's shared SDK libraries).
-  void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (handle == nullptr) {
-    throw std::runtime_error("cannot load geometry library '" + path + "': " + dl_error());
-  }
-  dlerror();
-  void* symbol = dlsym(handle, kRegisterGeometriesSymbol);
-  if (symbol == nullptr) {
-    const std::string reason = dl_error();
-    dlclose(handle);  // nothing of it is in use yet
-    throw std::runtime_error("geometry library '" + path + "' does not export " +
-                             kRegisterGeometriesSymbol + ": " + reason);
-  }
-  const auto register_geometries = reinterpret_cast<RegisterGeometriesFunction>(symbol);
-  // A mismatching plugin registers nothing (see MAVSTACK_GEOMETRY_PLUGIN), so it can be closed.
+  const std::string key = plugins::library_key(path);
+  if (std::find(libraries_.begin(), libraries_.end(), key) != libraries_.end()) return;
+  // A mismatching plugin registers nothing (see MAVSTACK_GEOMETRY_PLUGIN).
   GeometryRegistry staged = *this;
-  int plugin_abi = 0;
-  try {
-    plugin_abi = register_geometries(&staged, kGeometryAbiVersion);
-  } catch (const std::exception& e) {
-    throw std::runtime_error("geometry library '" + path + "': " + e.what());
-  }
-  if (plugin_abi != kGeometryAbiVersion) {
-    dlclose(handle);
-    throw std::runtime_error("geometry library '" + path + "' was built for geometry ABI version " +
-                             std::to_string(plugin_abi) + ", this program has version " +
-                             std::to_string(kGeometryAbiVersion));
-  }
+  plugins::load_library(path, "geometry", kRegisterGeometriesSymbol, kGeometryAbiVersion, [&](void* entry) {
+    return reinterpret_cast<RegisterGeometriesFunction>(entry)(&staged, kGeometryAbiVersion);
+  });
   staged.libraries_.push_back(key);
   *this = std::move(staged);  // all or nothing: a throwing plugin leaves the registry unchanged
 }

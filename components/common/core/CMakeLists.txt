@@ -1,5 +1,5 @@
 add_library(mavstack_common SHARED src/log.cpp src/latency_stats.cpp src/clock.cpp src/scheduling.cpp
-  src/error_stats.cpp src/json_writer.cpp src/paths.cpp)
+  src/error_stats.cpp src/json_writer.cpp src/paths.cpp src/plugin_library.cpp)
 add_library(mavstack::common ALIAS mavstack_common)
 target_include_directories(mavstack_common PUBLIC include)
 target_link_libraries(mavstack_common PUBLIC Threads::Threads Eigen3::Eigen PRIVATE ${CMAKE_DL_LIBS})

@@ -48,7 +48,7 @@ bool read_clock_settings(const config::ConfigNode& node, ClockSettings* settings
   return found;
 }
 
-void apply_clock_options(const std::string& clock, const std::string& lockstep, ClockSettings* settings) {
+void apply_clock_options(const std::string& clock, const std::vector<std::string>& lockstep, ClockSettings* settings) {
   if (!clock.empty()) {
     try {
       settings->mode = parse_clock_mode(clock);
@@ -56,7 +56,9 @@ void apply_clock_options(const std::string& clock, const std::string& lockstep, 
       throw std::invalid_argument(std::string("--clock: ") + e.what());
     }
   }
-  if (!lockstep.empty()) read_lockstep_settings(config::ConfigNode::load_string(lockstep, "--lockstep"), &settings->lockstep);
+  for (const std::string& map : lockstep) {
+    read_lockstep_settings(config::ConfigNode::load_string(map, "--lockstep"), &settings->lockstep);
+  }
 }
 
 std::string lockstep_flow_yaml(const LockstepSettings& s) {

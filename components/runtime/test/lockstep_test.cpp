@@ -67,13 +67,13 @@ TEST(ClockSettings, ReadFromAFileAndLaidOverInOrder) {
   EXPECT_EQ(c.mode, ClockMode::kRealtime);
   EXPECT_EQ(c.lockstep.retries, 3);
   EXPECT_DOUBLE_EQ(c.lockstep.timeout_s, 0.05);  // untouched keys keep their value
-  apply_clock_options("lockstep", "{timeout_s: 0.01}", &c);
+  apply_clock_options("lockstep", {"{timeout_s: 0.01}"}, &c);
   EXPECT_EQ(c.mode, ClockMode::kLockstep);
   EXPECT_DOUBLE_EQ(c.lockstep.timeout_s, 0.01);
   EXPECT_EQ(c.lockstep.retries, 3);
   // The flow map a launcher passes on reads back to the same settings.
   ClockSettings back;
-  apply_clock_options("", lockstep_flow_yaml(c.lockstep), &back);
+  apply_clock_options("", {lockstep_flow_yaml(c.lockstep)}, &back);
   EXPECT_EQ(back.lockstep.retries, c.lockstep.retries);
   EXPECT_EQ(back.lockstep.timeout_s, c.lockstep.timeout_s);
   EXPECT_EQ(back.lockstep.fallback_after_s, c.lockstep.fallback_after_s);
@@ -97,7 +97,7 @@ TEST(ClockSettings, ErrorsNameTheKeyAndTheRange) {
             std::string::npos);
   EXPECT_NE(message("{lockstep: {retry: 1}}").find("unknown key 'retry'"), std::string::npos);
   ClockSettings c;
-  EXPECT_THROW(apply_clock_options("fast", "", &c), std::invalid_argument);
+  EXPECT_THROW(apply_clock_options("fast", {}, &c), std::invalid_argument);
 }
 }  // namespace
 }  // namespace mavstack::runtime

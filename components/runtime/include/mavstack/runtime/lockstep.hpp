@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace mavstack::config {
 class ConfigNode;
@@ -49,9 +50,9 @@ ClockMode parse_clock_mode(const std::string& text);
 bool read_clock_settings(const config::ConfigNode& node, ClockSettings* settings);
 /// Lays a `lockstep` map (as `mav run --lockstep '{retries: 0}'` takes it) over `settings`.
 void read_lockstep_settings(const config::ConfigNode& map, LockstepSettings* settings);
-/// The command line's `--clock MODE` and `--lockstep '{KEY: VALUE, ...}'` (either may be empty: unchanged)
+/// The command line's `--clock MODE` (empty: unchanged) and `--lockstep '{KEY: VALUE, ...}'` maps, in order,
 /// laid over `settings`. @throws std::invalid_argument (a bad mode), config::ConfigError (a bad map).
-void apply_clock_options(const std::string& clock, const std::string& lockstep, ClockSettings* settings);
+void apply_clock_options(const std::string& clock, const std::vector<std::string>& lockstep, ClockSettings* settings);
 /// The settings as one flow map, as read_lockstep_settings takes it back.
 std::string lockstep_flow_yaml(const LockstepSettings& settings);
 
