@@ -29,6 +29,14 @@ config_error_test(duplicate_component run duplicate_component.yaml
   "6:11: components[1].name: component name 'a' is used twice")
 config_error_test(syntax_error run syntax_error.yaml "4:1: invalid YAML: end of sequence flow not found")
 config_error_test(negative_mass check negative_mass.yaml "2:7: mass: must be > 0")
+# Hostile YAML is an error at a position, not a crash or a hang: an alias inside the map it names,
+# aliases expanding to 9^9 nodes, nesting one level deeper than allowed.
+config_error_test(recursive_alias check recursive_alias.yaml
+  "7:3: rotor.again: recursive alias (refers to a map or sequence containing it)")
+config_error_test(billion_laughs check billion_laughs.yaml
+  "3:8: g[0][4][8][3][1][7][0]: more than 1000000 nodes with aliases expanded")
+string(REPEAT "[0]" 63 deep_path)
+config_error_test(deep_nesting check deep_nesting.yaml "3:70: mass${deep_path}: nesting deeper than 64 levels")
 # A component's config laid over its config_file: errors in either name the file they are in.
 config_error_test(config_overlay_value run estimator_overlay.yaml "7:30: ordered_inputs: expected true or false, got 'maybe'")
 config_error_test(config_overlay_key run estimator_overlay_key.yaml

@@ -12,13 +12,24 @@
 #include <map>
 #include <optional>
 #include <sstream>
+#include <unordered_map>
 #include <utility>
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 #include <Eigen/Core>
 
 namespace mavstack::config {
 namespace {
+
+// Bounds on what a config may be, so that hostile text cannot make a walk over it recurse or run
+// without end: levels of nested maps/sequences, and nodes counted with every alias expanded (a
+// few hundred bytes of nested aliases, the "billion laughs", expand to 9^9 nodes).
+constexpr int kMaxDepth = 64;
+constexpr std::size_t kMaxNodes = 1000000;
+const std::string kTooDeep = "nesting deeper than " + std::to_string(kMaxDepth) + " levels";
+const std::string kTooMany =
+    "more than " + std::to_string(kMaxNodes) + " nodes with aliases expanded";
 
 // yaml-cpp marks are 0-based and -1 when unknown; ConfigError uses 1-based and 0.
 int one_based(int zero_based) { return zero_based >= 0 ? zero_based + 1 : 0; }
@@ -203,13 +214,16 @@ ConfigNode ConfigNode::parse(const std::string& text, const std::string& name) {
   const YAML::Node root = [&] {
     try {
       return YAML::Load(text);
+    } catch (const YAML::DeepRecursion& e) {
+      // yaml-cpp's own guard (500 levels in Debian's 0.7), worded "bad file": say what it means.
+      throw ConfigError(name, one_based(e.mark.line), one_based(e.mark.column), "", kTooDeep);
     } catch (const YAML::Exception& e) {
       throw ConfigError(name, one_based(e.mark.line), one_based(e.mark.column), "",
                         "invalid YAML: " + e.msg);
     }
   }();
   ConfigNode node(root, name, "", root.Mark());
-  node.check_unique_keys();
+  node.check_tree();
   return node;
 }
 
@@ -239,7 +253,13 @@ namespace {
 // A new map holding base's entries and overlay's over them; untouched subtrees are shared, not copied,
 // so they keep their identity (and with it the name of the text they came from). The overlay's subtrees
 // that went in are appended to `grafted`.
-YAML::Node merge_maps(const YAML::Node& base, const YAML::Node& overlay, std::vector<YAML::Node>* grafted) {
+// Bounded like TreeCheck: the recursion follows maps present in both, counted in *visited, and
+// errors are reported at `at` (the overlay's root).
+YAML::Node merge_maps(const YAML::Node& base, const YAML::Node& overlay, std::vector<YAML::Node>* grafted,
+                      const ConfigNode& at, int depth, std::size_t* visited) {
+  if (depth >= kMaxDepth) at.fail(kTooDeep);
+  *visited += base.size() + overlay.size();
+  if (*visited > kMaxNodes) at.fail(kTooMany);
   YAML::Node out(YAML::NodeType::Map);
   const auto graft = [&](const std::string& key, const YAML::Node& value) {
     out[key] = value;
@@ -252,7 +272,7 @@ YAML::Node merge_maps(const YAML::Node& base, const YAML::Node& overlay, std::ve
       if (!over) {
         out[key] = it->second;
       } else if (over.IsMap() && it->second.IsMap()) {
-        out[key] = merge_maps(it->second, over, grafted);
+        out[key] = merge_maps(it->second, over, grafted, at, depth + 1, visited);
       } else {
         graft(key, over);
       }
@@ -269,7 +289,9 @@ ConfigNode ConfigNode::merged(const ConfigNode& base, const ConfigNode& overlay)
   if (!base.is_map() && !base.is_null()) base.fail("expected a map to apply settings to, got " + describe(base.node_));
   if (!overlay.is_map() && !overlay.is_null()) overlay.fail("expected a map, got " + describe(overlay.node_));
   std::vector<YAML::Node> grafted;
-  const YAML::Node tree = overlay.is_null() ? YAML::Node(base.node_) : merge_maps(base.node_, overlay.node_, &grafted);
+  std::size_t visited = 0;
+  const YAML::Node tree = overlay.is_null() ? YAML::Node(base.node_)
+                                            : merge_maps(base.node_, overlay.node_, &grafted, overlay, 0, &visited);
   ConfigNode out(tree, base.file_, base.path_, base.node_.Mark());
   auto grafts = std::make_shared<Grafts>();
   if (base.grafts_) *grafts = *base.grafts_;
@@ -294,43 +316,112 @@ ConfigNode ConfigNode::derived(const YAML::Node& node, std::string path, YAML::M
   return out;
 }
 
-void ConfigNode::check_unique_keys() const {
-  if (node_.IsMap()) {
-    std::map<std::string, int> first_line;
-    for (auto it = node_.begin(); it != node_.end(); ++it) {
-      const YAML::Mark mark = it->first.Mark();
-      if (!it->first.IsScalar()) {
-        throw ConfigError(file_, one_based(mark.line), one_based(mark.column), path_,
-                          "map keys must be scalars, got " + describe(it->first));
+namespace {
+// One walk over a parsed tree as its readers see it, aliases expanded, that rejects what no reader
+// could use: non-scalar or repeated keys, an alias inside the node it names, nesting deeper than
+// kMaxDepth, more than kMaxNodes nodes. Each step costs O(kMaxDepth) and there are at most
+// kMaxNodes of them; the key path is only spelled out for the error.
+class TreeCheck {
+ public:
+  explicit TreeCheck(const std::string& file) : file_(file) {}
+
+  // `mark` locates `node`; `alias_mark` the alias, should `node` be one (an alias has no mark of
+  // its own: it is its anchor's node): its key in a map, the sequence it is an element of.
+  void visit(const YAML::Node& node, const YAML::Mark& mark, const YAML::Mark& alias_mark) {
+    if (++visited_ > kMaxNodes) fail(mark, kTooMany);
+    if (!node.IsMap() && !node.IsSequence()) return;
+    for (const YAML::Node& ancestor : ancestors_) {
+      // Only an alias can make a node its own descendant.
+      if (ancestor.is(node)) fail(alias_mark, "recursive alias (refers to a map or sequence containing it)");
+    }
+    if (ancestors_.size() >= static_cast<std::size_t>(kMaxDepth)) fail(mark, kTooDeep);
+    ancestors_.push_back(node);
+    if (node.IsMap()) {
+      if (first_visit(node)) check_keys(node);
+      for (auto it = node.begin(); it != node.end(); ++it) {
+        segments_.push_back({&it->first.Scalar(), 0});
+        // At the key: an alias's value carries its anchor's mark, somewhere else.
+        visit(it->second, it->first.Mark(), it->first.Mark());
+        segments_.pop_back();
       }
+    } else {
+      std::size_t i = 0;
+      for (auto it = node.begin(); it != node.end(); ++it, ++i) {
+        segments_.push_back({nullptr, i});
+        visit(*it, it->Mark().is_null() ? node.Mark() : it->Mark(), node.Mark());
+        segments_.pop_back();
+      }
+    }
+    ancestors_.pop_back();
+  }
+
+ private:
+  struct Segment {
+    const std::string* key;  // nullptr: a sequence element
+    std::size_t index;
+  };
+
+  // True the first time `map` is reached: an aliased map is visited once per alias, its keys
+  // are checked once. Parsed nodes are told apart by their position (pos), then by identity.
+  bool first_visit(const YAML::Node& map) {
+    std::vector<YAML::Node>& same_position = checked_[map.Mark().pos];
+    for (const YAML::Node& seen : same_position) {
+      if (seen.is(map)) return false;
+    }
+    same_position.push_back(map);
+    return true;
+  }
+
+  void check_keys(const YAML::Node& map) const {
+    std::map<std::string, int> first_line;
+    for (auto it = map.begin(); it != map.end(); ++it) {
+      const YAML::Mark mark = it->first.Mark();
+      if (!it->first.IsScalar()) fail(mark, "map keys must be scalars, got " + describe(it->first));
       const std::string& key = it->first.Scalar();
       const auto [previous, inserted] = first_line.emplace(key, one_based(mark.line));
       if (!inserted) {
-        throw ConfigError(
-            file_, one_based(mark.line), one_based(mark.column), path_,
-            "duplicate key '" + key + "' (first at line " + std::to_string(previous->second) + ")");
+        fail(mark, "duplicate key '" + key + "' (first at line " + std::to_string(previous->second) + ")");
       }
-      child(key).check_unique_keys();
-    }
-  } else if (node_.IsSequence()) {
-    for (std::size_t i = 0; i < size(); ++i) {
-      at(i).check_unique_keys();
     }
   }
-}
+
+  [[noreturn]] void fail(const YAML::Mark& mark, const std::string& reason) const {
+    std::string path;
+    for (const Segment& s : segments_) {
+      path = s.key ? join(path, *s.key) : path + '[' + std::to_string(s.index) + ']';
+    }
+    throw ConfigError(file_, one_based(mark.line), one_based(mark.column), path, reason);
+  }
+
+  const std::string& file_;
+  std::vector<YAML::Node> ancestors_;  // maps and sequences from the root down to the current node
+  std::vector<Segment> segments_;      // key path of the current node
+  std::size_t visited_ = 0;
+  std::unordered_map<int, std::vector<YAML::Node>> checked_;  // maps whose keys were checked
+};
+}  // namespace
+
+void ConfigNode::check_tree() const { TreeCheck(file_).visit(node_, node_.Mark(), node_.Mark()); }
 
 namespace {
-void set_flow_style(YAML::Node node) {
+// Bounded like TreeCheck; false if `node` is deeper or larger than a parsed tree can be.
+bool set_flow_style(YAML::Node node, int depth, std::size_t* visited) {
+  if (++*visited > kMaxNodes) return false;
   if (node.IsMap() || node.IsSequence()) {
+    if (depth >= kMaxDepth) return false;
     node.SetStyle(YAML::EmitterStyle::Flow);  // the parsed style wins over the emitter's otherwise
-    for (auto it = node.begin(); it != node.end(); ++it) set_flow_style(node.IsMap() ? it->second : *it);
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      if (!set_flow_style(node.IsMap() ? it->second : *it, depth + 1, visited)) return false;
+    }
   }
+  return true;
 }
 }  // namespace
 
 std::string ConfigNode::to_flow_yaml() const {
-  const YAML::Node copy = YAML::Clone(node_);
-  set_flow_style(copy);
+  const YAML::Node copy = YAML::Clone(node_);  // keeps aliases as shared nodes: no expansion
+  std::size_t visited = 0;
+  if (!set_flow_style(copy, 0, &visited)) fail(kTooDeep + " or " + kTooMany);
   YAML::Emitter out;
   out << copy;
   return out.c_str();

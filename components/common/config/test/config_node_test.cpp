@@ -304,6 +304,117 @@ TEST(ConfigNodeLoad, LoadsFileAndNamesItInErrors) {
             path + ":2:6: k_w: expected 3 numbers, got 2");
 }
 
+// Hostile YAML: an alias inside the node it names, aliases that expand exponentially and deep
+// nesting are errors at a position, found with bounded work, instead of a crash or a hang.
+constexpr int kMaxDepth = 64;             // levels of nesting a config may have
+constexpr long kMaxNodes = 1000000;       // nodes a config may have with aliases expanded
+constexpr int kLaughLevels = 9;           // 9 levels of 9 aliases: 9^9 = 387420489 nodes
+
+std::string nested_sequences(int levels) { return std::string(levels, '[') + std::string(levels, ']'); }
+
+// levels nested block maps, "k:" each one indented one step more; the last one is "k: 1".
+std::string nested_maps(int levels) {
+  std::string text;
+  for (int i = 0; i < levels; ++i) text += std::string(2 * i, ' ') + (i + 1 < levels ? "k:\n" : "k: 1\n");
+  return text;
+}
+
+// a: &a [x, ...], b: &b [*a, ...], ...: each line 9 aliases of the one before.
+std::string billion_laughs() {
+  std::string text = "a: &a [x, x, x, x, x, x, x, x, x]\n";
+  for (int level = 1; level < kLaughLevels; ++level) {
+    const std::string name(1, static_cast<char>('a' + level));
+    const std::string previous(1, static_cast<char>('a' + level - 1));
+    text += name + ": &" + name + " [";
+    for (int i = 0; i < 9; ++i) text += (i > 0 ? ", *" : "*") + previous;
+    text += "]\n";
+  }
+  return text;
+}
+
+// A sequence or map that contains itself is a recursive alias, reported at the alias's key or at
+// the sequence it is an element of ("    c: [" puts that '[' at column 8).
+TEST(ConfigNodeHostile, RejectsRecursiveAliases) {
+  EXPECT_EQ(error_of([] { ConfigNode::load_string("&a [*a]", kName); }),
+            "t.yaml:1:1: [0]: recursive alias (refers to a map or sequence containing it)");
+  // "a: &x {" is 7 characters: the key b of the alias is at column 8.
+  EXPECT_EQ(error_of([] { ConfigNode::load_string("a: &x {b: *x}", kName); }),
+            "t.yaml:1:8: a.b: recursive alias (refers to a map or sequence containing it)");
+  EXPECT_EQ(error_of([] { ConfigNode::load_string("a:\n  b: &x\n    c: [1, *x]\n", kName); }),
+            "t.yaml:3:8: a.b.c[1]: recursive alias (refers to a map or sequence containing it)");
+}
+
+// Aliases that are not recursive still read, and a map reached twice is checked once.
+TEST(ConfigNodeHostile, AcceptsSharedAliases) {
+  const ConfigNode root = ConfigNode::load_string("a: &x {b: 1}\nc: [*x, *x]\nd: *x\n", kName);
+  EXPECT_EQ(root.child("d").read_required<int>("b"), 1);
+  EXPECT_EQ(root.child("c").at(1).read_required<int>("b"), 1);
+  EXPECT_EQ(ConfigNode::load_string(root.child("c").to_flow_yaml(), "flow").at(0).read_required<int>("b"), 1);
+  EXPECT_EQ(error_of([] { ConfigNode::load_string("a: &x {b: 1, b: 2}\nc: *x\n", kName); }),
+            "t.yaml:1:14: a: duplicate key 'b' (first at line 1)");
+}
+
+// 387420489 nodes through aliases: the walk stops at kMaxNodes and says so at a line.
+TEST(ConfigNodeHostile, RejectsBillionLaughs) {
+  try {
+    ConfigNode::load_string(billion_laughs(), kName);
+    FAIL() << "no ConfigError thrown";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.file(), kName);
+    EXPECT_GT(e.line(), 0);
+    EXPECT_EQ(e.reason(), "more than " + std::to_string(kMaxNodes) + " nodes with aliases expanded");
+  }
+}
+
+// kMaxDepth levels of sequences or maps load; one more is an error naming the key path.
+TEST(ConfigNodeHostile, BoundsNestingDepth) {
+  EXPECT_NO_THROW(ConfigNode::load_string(nested_sequences(kMaxDepth), kName));
+  EXPECT_NO_THROW(ConfigNode::load_string(nested_maps(kMaxDepth), kName));
+  const std::string deep = "nesting deeper than " + std::to_string(kMaxDepth) + " levels";
+  std::string path;
+  for (int i = 0; i < kMaxDepth; ++i) path += "[0]";
+  // The 65th '[' is at column 65.
+  EXPECT_EQ(error_of([] { ConfigNode::load_string(nested_sequences(kMaxDepth + 1), kName); }),
+            "t.yaml:1:65: " + path + ": " + deep);
+  // The 65th map is the value of the 64th key "k", at line 64, column 2 * 63 + 1.
+  std::string keys = "k";
+  for (int i = 1; i < kMaxDepth; ++i) keys += ".k";
+  EXPECT_EQ(error_of([] { ConfigNode::load_string(nested_maps(kMaxDepth + 1), kName); }),
+            "t.yaml:64:127: " + keys + ": " + deep);
+}
+
+// Far deeper text stops in yaml-cpp's own depth guard (it says "bad file"): reported as nesting.
+TEST(ConfigNodeHostile, DeepTextStopsInTheParser) {
+  constexpr int kBrackets = 100000;
+  try {
+    ConfigNode::load_string(std::string(kBrackets, '['), kName);
+    FAIL() << "no ConfigError thrown";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.file(), kName);
+    EXPECT_GT(e.line(), 0);
+    EXPECT_EQ(e.reason(), "nesting deeper than " + std::to_string(kMaxDepth) + " levels");
+  }
+}
+
+// The same bounds hold for files, whose path the errors name.
+TEST(ConfigNodeHostile, FileErrorsNameTheFile) {
+  const std::string path = ::testing::TempDir() + "config_node_hostile_test.yaml";
+  const auto error_for = [&](const std::string& text) {
+    {
+      std::ofstream out(path);
+      out << text;
+    }
+    const std::string what = error_of([&] { ConfigNode::load_file(path); });
+    std::remove(path.c_str());
+    return what;
+  };
+  EXPECT_EQ(error_for("a: &x {b: *x}\n"),
+            path + ":1:8: a.b: recursive alias (refers to a map or sequence containing it)");
+  EXPECT_THAT(error_for(billion_laughs()),
+              HasSubstr(": more than " + std::to_string(kMaxNodes) + " nodes with aliases expanded"));
+  EXPECT_THAT(error_for(billion_laughs()), ::testing::StartsWith(path + ":"));
+}
+
 }  // namespace
 }  // namespace mavstack::config
 

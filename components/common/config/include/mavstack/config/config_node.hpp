@@ -42,7 +42,9 @@ class ConfigError : public std::runtime_error {
 class ConfigNode {
  public:
   /// Parses a whole file. @throws ConfigError if it cannot be read, is not valid YAML (with
-  /// yaml-cpp's line/column) or repeats a key within one map (yaml-cpp keeps both silently).
+  /// yaml-cpp's line/column), repeats a key within one map (yaml-cpp keeps both silently), has an
+  /// alias inside the node it names, nests deeper than 64 levels or, with aliases expanded, has
+  /// more than 1000000 nodes (so that no walk over a loaded tree recurses or runs without end).
   static ConfigNode load_file(const std::string& path);
   /// Same as load_file for in-memory text; `name` stands in for the file name in errors.
   static ConfigNode load_string(const std::string& text, const std::string& name);
@@ -119,7 +121,7 @@ class ConfigNode {
 
   ConfigNode(YAML::Node node, std::string file, std::string path, YAML::Mark mark);
   static ConfigNode parse(const std::string& text, const std::string& name);
-  void check_unique_keys() const;  // recursive
+  void check_tree() const;  // keys scalar and unique, no recursive alias, bounded depth and size
   ConfigNode derived(const YAML::Node& node, std::string path, YAML::Mark mark) const;
   const std::string& file_of(const YAML::Node& node) const;
 
