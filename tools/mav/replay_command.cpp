@@ -60,7 +60,7 @@ struct Recording {
 Recording load(const std::string& path) {
   Recording r;
   std::map<std::pair<std::string, std::string>, std::optional<std::string>> channel_key;  // (topic, schema)
-  recorder::read_mcap(path, [&](const recorder::McapMessage& m) {
+  const recorder::McapReadResult read = recorder::read_mcap(path, [&](const recorder::McapMessage& m) {
     auto [it, inserted] = channel_key.try_emplace({m.topic, m.schema_name});
     if (inserted) {
       const dds::TopicInfo* info = nullptr;
@@ -86,6 +86,7 @@ Recording load(const std::string& path) {
     r.messages.push_back({*it->second, m.log_time_ns, m.publish_time_ns});
     r.payloads.push_back(m.data);
   });
+  if (!read.damage.empty()) std::fprintf(stderr, "mav replay: %s\n", recorder::damage_warning(path, read).c_str());
   return r;
 }
 

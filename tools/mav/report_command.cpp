@@ -68,7 +68,10 @@ int usage() {
   std::fprintf(stderr,
                "usage: mav report FILE.mcap [--json] [--out DIR] [--vehicle VEHICLE.yaml]\n"
                "  --vehicle  with a flight phase named 'excitation': identify k on it (mav sysid) and plot the\n"
-               "             convergence (the paper's Fig. 5) against this physical-form vehicle's k\n");
+               "             convergence (the paper's Fig. 5) against this physical-form vehicle's k\n"
+               "A damaged or truncated FILE is reported up to its last good record, with a warning on stderr\n"
+               "naming what was lost; that alone does not change the exit status (0). Exit 2: FILE cannot be\n"
+               "opened or is not MCAP.\n");
   return kExitUsage;
 }
 }  // namespace
@@ -96,6 +99,7 @@ int run_report(const std::vector<std::string>& args) {
     std::fprintf(stderr, "mav report: %s\n", e.what());
     return kExitUsage;
   }
+  if (!recording.damage_warning.empty()) std::fprintf(stderr, "mav report: %s\n", recording.damage_warning.c_str());
   report::NominalRates nominal;
   for (const dds::TopicInfo& t : dds::TopicCatalog::builtin().topics()) nominal[t.dds_name] = t.rate_hz;
   const report::FlightReport result = report::analyze(recording, nominal);

@@ -106,6 +106,7 @@ int identify_recording(const std::string& file, const RecordingOptions& o, std::
   allocation::register_builtin_geometries(registry);
   const allocation::AllocationSetup setup = allocation::load_allocation_file(o.vehicle_file, &registry);
   const sysid::RecordingIdentification r = sysid::identify_recording(file, setup, window);
+  if (!r.damage_warning.empty()) std::fprintf(stderr, "mav sysid: %s\n", r.damage_warning.c_str());
   std::fprintf(out_text, "%s: %llu messages, %llu imu, %llu rotor_speeds, %llu undecodable\n", file.c_str(),
               static_cast<unsigned long long>(r.messages), static_cast<unsigned long long>(r.imu),
               static_cast<unsigned long long>(r.rotor_speeds), static_cast<unsigned long long>(r.undecodable));

@@ -454,7 +454,8 @@ TEST_P(McapWriterCompressed, ReadMcapReadsEveryMessageBack) {
     }
   }
   std::vector<mavstack::recorder::McapMessage> got;
-  const uint64_t n = mavstack::recorder::read_mcap(path, [&](const mavstack::recorder::McapMessage& m) { got.push_back(m); });
+  const uint64_t n =
+      mavstack::recorder::read_mcap(path, [&](const mavstack::recorder::McapMessage& m) { got.push_back(m); }).messages;
   std::remove(path.c_str());
   ASSERT_EQ(n, written.messages.size());
   ASSERT_EQ(got.size(), written.messages.size());

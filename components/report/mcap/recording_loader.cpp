@@ -64,7 +64,7 @@ Recording load_recording(const std::string& path) {
   std::map<std::string, std::unique_ptr<Decoder>> decoders;  // by schema name; nullptr: unknown schema
   std::map<std::tuple<std::string, std::string, std::string>, std::size_t> stream_index;  // -> streams
   std::map<int, PhaseWindow> phases;  // by index: a re-sent phase replaces the earlier copy
-  rec.messages = recorder::read_mcap(path, [&](const recorder::McapMessage& m) {
+  const recorder::McapReadResult read = recorder::read_mcap(path, [&](const recorder::McapMessage& m) {
     auto d = decoders.find(m.schema_name);
     if (d == decoders.end()) {
       const msg::TypeEntry* type = msg::find_type(m.schema_name);
@@ -119,6 +119,8 @@ Recording load_recording(const std::string& path) {
       }
     }
   });
+  rec.messages = read.messages;
+  rec.damage_warning = recorder::damage_warning(path, read);
   sort_by_stamp(&rec.truth);
   sort_by_stamp(&rec.reference);
   sort_by_stamp(&rec.state);

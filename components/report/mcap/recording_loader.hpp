@@ -6,7 +6,8 @@
 #include "mavstack/report/recording.hpp"
 
 namespace mavstack::report {
-/// Reads `path`; a file cut short yields the messages of its complete chunks.
+/// Reads `path`; a damaged or truncated file yields the messages up to its last good record, and what was
+/// lost in Recording::damage_warning.
 /// @throws std::runtime_error naming the file if it cannot be opened or is not MCAP.
 Recording load_recording(const std::string& path);
 }  // namespace mavstack::report

@@ -23,10 +23,10 @@ std::optional<TimeWindow> find_flight_phase(const std::string& file, const std::
 
 RecordingIdentification identify_recording(const std::string& file, const allocation::AllocationSetup& setup,
                                            const TimeWindow& window, const SysidOptions& options) {
-  RecordingIdentification r{0, 0, 0, 0, OfflineIdentification(setup, options)};
+  RecordingIdentification r{0, 0, 0, 0, OfflineIdentification(setup, options), {}};
   msg::ImuSample imu;
   msg::RotorSpeeds speeds;
-  r.messages = recorder::read_mcap(file, [&](const recorder::McapMessage& m) {
+  const recorder::McapReadResult read = recorder::read_mcap(file, [&](const recorder::McapMessage& m) {
     if (m.topic == "mavstack/imu") {
       if (!msg::deserialize_cdr(msg::type_entry<msg::ImuSample>(), m.data.data(), m.data.size(), &imu)) {
         ++r.undecodable;
@@ -45,6 +45,8 @@ RecordingIdentification identify_recording(const std::string& file, const alloca
       if (const std::optional<RotorVector> n = to_core(speeds)) r.identification.add_rotor_speeds(speeds.header().stamp_ns(), *n);
     }
   });
+  r.messages = read.messages;
+  r.damage_warning = recorder::damage_warning(file, read);
   return r;
 }
 }  // namespace mavstack::sysid

@@ -21,11 +21,12 @@ struct TimeWindow {
 std::optional<TimeWindow> find_flight_phase(const std::string& file, const std::string& phase);
 
 struct RecordingIdentification {
-  std::uint64_t messages{0};      // every message of the recording
+  std::uint64_t messages{0};      // every message of the recording (up to its damage, if any)
   std::uint64_t undecodable{0};   // imu or rotor_speeds messages whose CDR did not decode
   std::uint64_t imu{0};           // imu samples inside the window
   std::uint64_t rotor_speeds{0};  // rotor_speeds samples inside the window (bad rotor count or unit included)
   OfflineIdentification identification;  // fed with the window's samples
+  std::string damage_warning;            // recorder::damage_warning of the reading: "" if the file read whole
 };
 
 /// recording -> samples -> estimator: every imu and rotor_speeds message of `file` inside `window`, in

@@ -67,6 +67,7 @@ struct ChainSample {
 struct Recording {
   std::string file;
   std::uint64_t messages{0};               // read from the file
+  std::string damage_warning;              // what a damaged or truncated file lost; "" if it read whole
   std::uint64_t undecodable{0};            // on a known topic but not decodable as its schema
   std::vector<Stream> streams;             // every topic (and status writer) seen, in first-seen order
   std::vector<TruthSample> truth;          // sorted by stamp
