@@ -88,13 +88,53 @@ void append_without_preprocessor(const char* text, std::string* out) {
 }
 }  // namespace
 
+namespace {
+// Fast CDR's generated code does not check a bounded sequence's IDL bound when decoding: it only checks that
+// the claimed length fits the bytes left (one byte per element) and then allocates that many elements. The
+// bounds of trajectory.idl and status.idl, checked here.
+constexpr std::size_t kMaxTrajectorySegments = 256;        // Trajectory.segments
+constexpr std::size_t kMaxWaypoints = 256;                 // TrajectoryRequest.waypoints
+constexpr std::size_t kMaxSegmentTimes = 255;              // TrajectoryRequest.segment_times
+constexpr std::size_t kMaxStatusCounters = 32;             // ComponentStatus.counters
+
+// Trajectory's segments are its last field, after fixed-size ones: their length sits where an empty
+// Trajectory's CDR ends, and is read before decoding, as a 424-byte segment per claimed element would
+// make a 190 KB sample claiming 190,000 segments cost 80 MB.
+bool trajectory_length_within_bound(const std::uint8_t* data, std::size_t size) {
+  static const Trajectory empty;
+  static const std::size_t offset = serialize_cdr(type_entry<Trajectory>(), &empty).size() - 4;
+  if (size < offset + 4) return true;  // too short to decode: Fast CDR says so
+  std::uint32_t n;
+  std::memcpy(&n, data + offset, 4);
+  if (data[1] == 0x00) n = __builtin_bswap32(n);  // CDR_BE encapsulation
+  return n <= kMaxTrajectorySegments;
+}
+
+bool within_idl_bounds(const TypeEntry& type, const void* sample) {
+  if (&type == &type_entry<Trajectory>()) {
+    return static_cast<const Trajectory*>(sample)->segments().size() <= kMaxTrajectorySegments;
+  }
+  if (&type == &type_entry<TrajectoryRequest>()) {
+    const auto* r = static_cast<const TrajectoryRequest*>(sample);
+    return r->waypoints().size() <= kMaxWaypoints && r->segment_times().size() <= kMaxSegmentTimes;
+  }
+  if (&type == &type_entry<ComponentStatus>()) {
+    return static_cast<const ComponentStatus*>(sample)->counters().size() <= kMaxStatusCounters;
+  }
+  return true;
+}
+}  // namespace
+
 bool deserialize_cdr(const TypeEntry& type, const std::uint8_t* data, std::size_t size, void* sample) {
   std::unique_ptr<eprosima::fastdds::dds::TopicDataType> support(type.create_type_support());
+  // No sample within the IDL's bounds is longer than the type's maximum (what Fast DDS itself accepts).
+  if (size > support->m_typeSize) return false;
+  if (&type == &type_entry<Trajectory>() && !trajectory_length_within_bound(data, size)) return false;
   eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(size));
   std::memcpy(payload.data, data, size);
   payload.length = static_cast<std::uint32_t>(size);
   try {
-    return support->deserialize(&payload, sample);
+    return support->deserialize(&payload, sample) && within_idl_bounds(type, sample);
   } catch (...) {  // fastcdr throws on truncated input
     return false;
   }

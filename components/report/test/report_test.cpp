@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -18,6 +19,7 @@
 #include "mavstack/msg/sensors.h"
 #include "mavstack/msg/state.h"
 #include "mavstack/msg/status.h"
+#include "mavstack/msg/trajectory.h"
 #include "mavstack/msg/type_table.hpp"
 #include "mavstack/recorder/mcap_writer.hpp"
 #include "mavstack/report/flight_report.hpp"
@@ -410,6 +412,9 @@ TEST(FlightReport, TruncatedFileIsAnalysedUpToTheCut) {
   }
   const Recording whole = load_recording(full);
   const Recording part = load_recording(cut);
+  EXPECT_EQ(whole.damage_warning, "");
+  EXPECT_EQ(part.damage_warning.rfind("warning: " + cut + ": ", 0), 0u) << part.damage_warning;
+  EXPECT_NE(part.damage_warning.find("cut short"), std::string::npos) << part.damage_warning;
   ASSERT_GT(part.truth.size(), 1000u);  // past the first phase's start (1 s of 0.5 .. 3.5 s)
   ASSERT_LT(part.truth.size(), whole.truth.size());
   for (std::size_t i = 0; i < part.truth.size(); ++i) ASSERT_EQ(part.truth[i].stamp_ns, whole.truth[i].stamp_ns);
@@ -429,6 +434,68 @@ TEST(FlightReport, TruncatedFileIsAnalysedUpToTheCut) {
   }
   EXPECT_GE(short_phases, 1u);
   EXPECT_EQ(r.warnings.size(), short_phases);
+}
+
+// The decoder enforces the IDL's sequence bounds (Fast CDR's generated code does not): a Trajectory up to
+// 256 segments decodes; one claiming more, even with the bytes for one byte per element, does not.
+TEST(RecordingLoader, SequencesOverTheirIdlBoundAreUndecodable) {
+  constexpr std::uint32_t kMaxSegments = 256;      // trajectory.idl: sequence<TrajectorySegment, 256>
+  constexpr std::uint32_t kClaimed = 190'000;      // the hostile file's claim
+  const msg::TypeEntry& type = msg::type_entry<msg::Trajectory>();
+  msg::Trajectory t;
+  t.segments().resize(kMaxSegments);
+  msg::Trajectory decoded;
+  std::vector<std::uint8_t> cdr = msg::serialize_cdr(type, &t);
+  EXPECT_TRUE(msg::deserialize_cdr(type, cdr.data(), cdr.size(), &decoded));
+  EXPECT_EQ(decoded.segments().size(), kMaxSegments);
+  t.segments().resize(kMaxSegments + 1);
+  cdr = msg::serialize_cdr(type, &t);
+  EXPECT_FALSE(msg::deserialize_cdr(type, cdr.data(), cdr.size(), &decoded));
+
+  // An empty Trajectory's CDR ends with the segment count: claim more, with one byte per claimed element
+  // (what Fast CDR checks), both above and below the largest legal sample's size.
+  const msg::Trajectory no_segments;
+  const std::vector<std::uint8_t> empty = msg::serialize_cdr(type, &no_segments);
+  ASSERT_GE(empty.size(), 8u);
+  const auto claiming = [&](std::uint32_t claim) {
+    std::vector<std::uint8_t> hostile = empty;
+    for (std::size_t i = 0; i < 4; ++i) {  // CDR_LE, as serialize_cdr writes it
+      hostile.at(hostile.size() - 4 + i) = static_cast<std::uint8_t>(claim >> (8 * i));
+    }
+    hostile.resize(hostile.size() + claim);
+    return hostile;
+  };
+  for (const std::uint32_t claim : {kMaxSegments + 1, 1000u, kClaimed}) {
+    const std::vector<std::uint8_t> hostile = claiming(claim);
+    EXPECT_FALSE(msg::deserialize_cdr(type, hostile.data(), hostile.size(), &decoded)) << claim;
+  }
+
+  msg::TrajectoryRequest request;
+  request.segment_times().resize(256);  // bound 255
+  cdr = msg::serialize_cdr(msg::type_entry<msg::TrajectoryRequest>(), &request);
+  msg::TrajectoryRequest decoded_request;
+  EXPECT_FALSE(msg::deserialize_cdr(msg::type_entry<msg::TrajectoryRequest>(), cdr.data(), cdr.size(), &decoded_request));
+  msg::ComponentStatus status;
+  status.counters().resize(33);  // bound 32
+  cdr = msg::serialize_cdr(msg::type_entry<msg::ComponentStatus>(), &status);
+  msg::ComponentStatus decoded_status;
+  EXPECT_FALSE(msg::deserialize_cdr(msg::type_entry<msg::ComponentStatus>(), cdr.data(), cdr.size(), &decoded_status));
+
+  // In a recording: counted as undecodable, the rest of the file read as usual.
+  const std::string path = temp_path("hostile_trajectory.mcap");
+  {
+    SyntheticRecording rec(path);
+    const std::vector<std::uint8_t> hostile = claiming(kClaimed);
+    const std::uint16_t channel = rec.mcap().add_channel(rec.mcap().add_schema(type.name, "omgidl", ""),
+                                                         "mavstack/trajectory", "cdr");
+    rec.mcap().write_message(channel, kSecond, kSecond, hostile.data(), hostile.size());
+    rec.truth(kSecond, 1, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+    const Recording r = rec.load();
+    EXPECT_EQ(r.undecodable, 1u);
+    EXPECT_EQ(r.truth.size(), 1u);
+    EXPECT_EQ(r.damage_warning, "");
+  }
+  std::filesystem::remove(path);
 }
 
 // A missing file and a file that is not MCAP are errors that name the file.

@@ -34,7 +34,8 @@ template <class T>
 const TypeEntry& type_entry();
 
 /// Decodes CDR bytes (with their 4-byte encapsulation header, as recorded) into `sample` of `type`;
-/// false if they do not decode.
+/// false if they do not decode, are longer than the type's largest sample, or a sequence is longer than
+/// its IDL bound (checked before allocating for Trajectory.segments, whose elements are 424 bytes).
 bool deserialize_cdr(const TypeEntry& type, const std::uint8_t* data, std::size_t size, void* sample);
 
 /// CDR bytes of `sample` (with the 4-byte encapsulation header), as Fast DDS puts them on the wire.
