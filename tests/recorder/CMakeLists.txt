@@ -14,6 +14,7 @@ set_tests_properties(recorder_end_to_end PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
 # observer_peer is a second observer, in a process of its own.
 add_executable(observer_peer observer_peer.cpp)
 target_link_libraries(observer_peer PRIVATE mavstack::recorder)
+target_include_directories(observer_peer PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 add_executable(observer_match_test observer_match_test.cpp)
 target_link_libraries(observer_match_test PRIVATE mavstack::recorder mavstack::builtin mavstack::runtime mavstack::dds
                                                   mavstack::config mavstack_test_support GTest::gtest_main)
