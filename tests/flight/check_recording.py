@@ -17,6 +17,9 @@ import os
 import subprocess
 import sys
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from checks import Checks  # noqa: E402
+
 RELIABLE = {"mavstack/trajectory", "mavstack/trajectory_request", "mavstack/trajectory_reply",
             "mavstack/flight_phase", "mavstack/status"}
 PERIODIC = {"mavstack/imu": 1000, "mavstack/rotor_speeds": 1000, "mavstack/ground_truth": 1000,
@@ -51,13 +54,8 @@ def main():
         print(f"0 passed, 1 failed: mav report exited with {rep.returncode}")
         return 1
     report = json.loads(rep.stdout)
-    checks, failed = 0, 0
-
-    def check(ok, text):
-        nonlocal checks, failed
-        checks += 1
-        failed += not ok
-        print(f"{'ok  ' if ok else 'FAIL'} {text}")
+    checks = Checks()
+    check = checks.check
 
     phases = {p["name"]: p for p in report["phases"]}
     for name, (max_rms, max_max, max_z) in bounds.items():
@@ -92,8 +90,7 @@ def main():
     est = report["estimator"]
     check(est["samples"] > 1000 and min(est["within_3sigma"]) >= 0.99,
           f"estimator error inside 3 sigma: {[round(v, 4) for v in est['within_3sigma']]} of {est['samples']} (>= 0.99)")
-    print(f"{checks - failed} passed, {failed} failed")
-    return 1 if failed else 0
+    return checks.finish()
 
 
 if __name__ == "__main__":

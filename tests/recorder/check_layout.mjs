@@ -12,19 +12,12 @@ import process from "node:process";
 import { McapIndexedReader } from "@mcap/core";
 import { loadDecompressHandlers } from "@mcap/support";
 import { parseIDL } from "@foxglove/omgidl-parser";
+import { check, finish } from "./checks.mjs";
 
 const [layoutFile, mcapFile] = process.argv.slice(2);
 if (!layoutFile || !mcapFile) {
   console.error("usage: node check_layout.mjs LAYOUT.json FILE.mcap");
   process.exit(2);
-}
-let passed = 0;
-let failed = 0;
-function check(ok, what, detail = "") {
-  if (ok) passed++;
-  else failed++;
-  console.log(`${ok ? "PASS" : "FAIL"} ${what}${detail ? `: ${detail}` : ""}`);
-  return ok;
 }
 
 const layout = JSON.parse(fs.readFileSync(layoutFile, "utf8"));
@@ -114,5 +107,4 @@ for (const [id, config] of Object.entries(layout.configById)) {
     check(problem === null, `${id} ${path}`, problem ?? "");
   }
 }
-console.log(`${passed} passed, ${failed} failed`);
-process.exit(failed === 0 ? 0 : 1);
+finish();

@@ -28,6 +28,7 @@ import { McapIndexedReader, McapStreamReader } from "@mcap/core";
 import { loadDecompressHandlers } from "@mcap/support";
 import { parseIDL } from "@foxglove/omgidl-parser";
 import { MessageReader } from "@foxglove/omgidl-serialization";
+import { check, finish } from "./checks.mjs";
 
 const decompressHandlers = await loadDecompressHandlers();
 
@@ -53,14 +54,6 @@ if (!file || !["indexed", "stream", "truncated"].includes(opt.mode)) {
   process.exit(2);
 }
 
-let passed = 0;
-let failed = 0;
-function check(ok, what, detail = "") {
-  if (ok) passed++;
-  else failed++;
-  console.log(`${ok ? "PASS" : "FAIL"} ${what}${detail ? `: ${detail}` : ""}`);
-  return ok;
-}
 
 const bytes = fs.readFileSync(file);
 const channels = new Map(); // id -> channel
@@ -342,5 +335,4 @@ for (const [topic] of seqTopics) {
     `${writers.length + successors} writers (${successors} restarted at seq 1), ${bad} non-increasing`);
 }
 
-console.log(`${passed} passed, ${failed} failed`);
-process.exit(failed === 0 ? 0 : 1);
+finish();

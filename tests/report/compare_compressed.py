@@ -18,6 +18,7 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
 import mcap_messages  # noqa: E402
+from checks import Checks  # noqa: E402
 
 COMPRESSIONS = ["none", "zstd", "lz4"]
 IMU_ATTEMPT_OFFSET = 72  # ImuSample body: header 24, gyro_B 24, accel_B 24, then lockstep_attempt (uint16)
@@ -65,13 +66,8 @@ def dat_rows(path):
 def main():
     mav, scenario, domain, out_dir = sys.argv[1:5]
     os.makedirs(out_dir, exist_ok=True)
-    checks, failed = 0, 0
-
-    def check(ok, text):
-        nonlocal checks, failed
-        checks += 1
-        failed += not ok
-        print(f"{'ok  ' if ok else 'FAIL'} {text}")
+    checks = Checks()
+    check = checks.check
 
     recordings, reports = {}, {}
     for c in COMPRESSIONS:
@@ -125,8 +121,7 @@ def main():
             a = [r for r in a if float(r[0]) < horizon]
             b = [r for r in b if float(r[0]) < horizon]
             check(a == b and len(a) > 100, f"{c} {dat}: {len(a)} plot rows identical up to t = {horizon:.2f} s")
-    print(f"{checks - failed} passed, {failed} failed")
-    return 1 if failed else 0
+    return checks.finish()
 
 
 if __name__ == "__main__":

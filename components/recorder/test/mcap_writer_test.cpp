@@ -219,6 +219,24 @@ Written write_sample_file(McapWriter& w, int n) {
   return out;
 }
 
+// write_sample_file with 500 messages per channel in 4 KB chunks of compression `c`, closed.
+struct WrittenFile {
+  Written written;
+  uint64_t bytes_written{0}, uncompressed_chunk_bytes{0};  // the writer's counts
+};
+WrittenFile write_small_chunks(const std::string& path, McapCompression c) {
+  McapWriterOptions opt;
+  opt.chunk_size_bytes = 4096;
+  opt.compression = c;
+  McapWriter w(path, opt);
+  WrittenFile out;
+  out.written = write_sample_file(w, 500);
+  w.close();
+  out.bytes_written = w.bytes_written();
+  out.uncompressed_chunk_bytes = w.uncompressed_chunk_bytes();
+  return out;
+}
+
 void expect_same(const std::vector<Message>& want, const std::vector<Message>& got, std::size_t count) {
   ASSERT_GE(want.size(), count);
   ASSERT_EQ(got.size(), count);
@@ -239,15 +257,7 @@ TEST(Crc32, KnownValue) {
 // Whatever the compression, the file has the spec's layout and the summary indexes every message.
 TEST_P(McapWriterCompressed, CompleteFileHasIndexedChunksAndSummary) {
   const std::string path = temp_path("complete");
-  McapWriterOptions opt;
-  opt.chunk_size_bytes = 4096;
-  opt.compression = GetParam();
-  Written written;
-  {
-    McapWriter w(path, opt);
-    written = write_sample_file(w, 500);
-    w.close();
-  }
+  const Written written = write_small_chunks(path, GetParam()).written;
   const Bytes b = read_file(path);
   std::remove(path.c_str());
   ASSERT_GT(b.size(), 16u);
@@ -441,17 +451,10 @@ TEST_P(McapWriterCompressed, FileCutMidChunkKeepsCompleteChunks) {
 // mav report's reader returns every message as written, in order, with topic and schema, compressed or not.
 TEST_P(McapWriterCompressed, ReadMcapReadsEveryMessageBack) {
   const std::string path = temp_path("read_back");
-  McapWriterOptions opt;
-  opt.chunk_size_bytes = 4096;
-  opt.compression = GetParam();
-  Written written;
-  {
-    McapWriter w(path, opt);
-    written = write_sample_file(w, 500);
-    w.close();
-    if (GetParam() != McapCompression::kNone) {
-      EXPECT_LT(w.bytes_written(), w.uncompressed_chunk_bytes());
-    }
+  const WrittenFile file = write_small_chunks(path, GetParam());
+  const Written& written = file.written;
+  if (GetParam() != McapCompression::kNone) {
+    EXPECT_LT(file.bytes_written, file.uncompressed_chunk_bytes);
   }
   std::vector<mavstack::recorder::McapMessage> got;
   const uint64_t n =
