@@ -28,7 +28,11 @@ config_error_test(unknown_topic run unknown_topic.yaml
 config_error_test(duplicate_component run duplicate_component.yaml
   "6:11: components[1].name: component name 'a' is used twice")
 config_error_test(syntax_error run syntax_error.yaml "4:1: invalid YAML: end of sequence flow not found")
-config_error_test(negative_mass check negative_mass.yaml "2:7: mass: must be > 0")
+config_error_test(negative_mass check negative_mass.yaml "2:7: mass: must be in [0.01, 1000] kg, got -1.5")
+# Absurd but finite: a plausibility range, not NaN rotor speeds from `mav alloc`.
+add_test(NAME config_error.absurd_speed_max
+  COMMAND ${expect} 2 "${bad}/absurd_speed_max.yaml:9:14: rotor.speed_max: must be in [0, 10000] rad/s, got 1e+300"
+          -- ${mav} alloc ${bad}/absurd_speed_max.yaml --accel 0 0 0 --thrust 9.81)
 # Hostile YAML is an error at a position, not a crash or a hang: an alias inside the map it names,
 # aliases expanding to 9^9 nodes, nesting one level deeper than allowed.
 config_error_test(recursive_alias check recursive_alias.yaml

@@ -347,5 +347,53 @@ TEST(Allocator, RejectsBadParameters) {
   EXPECT_THROW(Allocator(*geometry, {Eigen::Vector4d::Ones(), 0, 1, 0}), std::invalid_argument);
 }
 
+// The vehicle loader's plausibility ranges are what keeps the allocator finite: a vehicle at any corner of
+// them (each value at its lowest or highest accepted) allocates hover, zero and extreme requests to finite
+// rotor speeds within the limits, with a finite achieved wrench, on every built-in layout.
+TEST(Allocator, FiniteAtEveryCornerOfThePlausibleRanges) {
+  struct Corner {
+    const char* key;
+    const char* lo;
+    const char* hi;
+  };
+  const Corner corners[] = {{"mass", "0.01", "1000"},         {"inertia", "[1e-7, 1e-7, 1e-7]", "[1e3, 1e3, 1e3]"},
+                            {"arm_length", "0.01", "10"},     {"force_constant", "1e-10", "0.1"},
+                            {"moment_constant", "1e-5", "1"}, {"speed_max", "1e-3", "1e4"},
+                            {"gravity", "1", "30"}};
+  constexpr int kCorners = 1 << 7;
+  std::mt19937 rng(kSeed);
+  std::normal_distribution<double> huge(0.0, 1e12);
+  int checked = 0;
+  for (int bits = 0; bits < kCorners; ++bits) {
+    std::string value[7];
+    for (int i = 0; i < 7; ++i) value[i] = (bits >> i & 1) ? corners[i].hi : corners[i].lo;
+    for (const char* geometry : kGeometries) {
+      const std::string yaml = "name: corner\nmass: " + value[0] + "\ninertia: " + value[1] +
+                               "\narm_length: " + value[2] + "\ngravity: " + value[6] +
+                               "\nrotor:\n  force_constant: " + value[3] + "\n  moment_constant: " +
+                               value[4] + "\n  speed_min: 0\n  speed_max: " + value[5] +
+                               "\n  time_constant_up: 0.0125\n  time_constant_down: 0.025\nallocation:\n"
+                               "  geometry: " + geometry + "\n";
+      GeometryRegistry registry = builtin_registry();
+      const Allocator allocator = make_allocator(setup_from(yaml, &registry));
+      const double n_max = allocator.parameters().rotor_speed_max_rad_s;
+      const Eigen::Vector4d requests[] = {
+          Eigen::Vector4d(0, 0, 0, allocator.parameters().hover_thrust_m_s2), Eigen::Vector4d::Zero(),
+          Eigen::Vector4d(huge(rng), huge(rng), huge(rng), huge(rng)), Eigen::Vector4d::Constant(-1e300),
+          Eigen::Vector4d::Constant(1e300)};
+      for (const Eigen::Vector4d& u : requests) {
+        const AllocationResult r = allocator.allocate(u);
+        const std::string what = std::string(geometry) + " corner " + std::to_string(bits);
+        ASSERT_TRUE(r.rotor_speeds_rad_s.allFinite()) << what;
+        ASSERT_TRUE(r.achieved.allFinite()) << what;
+        EXPECT_GE(r.rotor_speeds_rad_s.minCoeff(), 0.0) << what;
+        EXPECT_LE(r.rotor_speeds_rad_s.maxCoeff(), n_max * (1 + 1e-12)) << what;
+        ++checked;
+      }
+    }
+  }
+  EXPECT_EQ(checked, kCorners * 5 * 5);
+}
+
 }  // namespace
 }  // namespace mavstack::allocation

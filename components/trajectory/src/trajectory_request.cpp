@@ -4,6 +4,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "mavstack/trajectory/segment_extrema.hpp"
+
 namespace mavstack::trajectory {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
@@ -149,6 +151,10 @@ PlanOutcome plan_trajectory(const TrajectoryRequest& request, const TrajectorySe
     } else {
       result = planner.plan(to_problem(request));
     }
+    if (auto fence = geofence_violation(result.trajectory, config)) {
+      out.rejection = std::move(fence);
+      return out;
+    }
     planned.trajectory = std::move(result.trajectory);
     planned.cost = result.cost;
     out.plan = std::move(planned);
@@ -156,5 +162,37 @@ PlanOutcome plan_trajectory(const TrajectoryRequest& request, const TrajectorySe
     out.rejection = Rejection{"", e.what()};
   }
   return out;
+}
+std::optional<Rejection> geofence_violation(const PiecewisePolynomial& trajectory, const TrajectoryServiceConfig& config) {
+  constexpr double kTol = 1e-6;  // as TimeAllocationOptions::extrema_tol: the bound is at most this much high
+  constexpr char kAxis[] = {'x', 'y', 'z'};
+  const Eigen::Vector3d centre = 0.5 * (config.geofence_min_W + config.geofence_max_W);
+  const Eigen::Vector3d half = 0.5 * (config.geofence_max_W - config.geofence_min_W);
+  double row[16];
+  for (std::size_t m = 0; m < trajectory.segment_count(); ++m) {
+    const Segment& s = trajectory.segments()[m];
+    const int count = static_cast<int>(s.coefficients.cols());
+    for (int axis = 0; axis < 3; ++axis) {
+      for (int k = 0; k < count; ++k) row[k] = s.coefficients(axis, k);
+      row[0] -= centre(axis);
+      const double reach = max_abs_derivative(row, count, s.duration_s, 0, kTol);
+      if (reach <= half(axis)) continue;
+      // Name the side: the sign of p - c at the largest of a fine sample (the bound says how far).
+      double extreme = 0.0;
+      for (int i = 0; i <= 256; ++i) {
+        const double t = s.duration_s * i / 256.0;
+        double v = 0.0;
+        for (int k = count - 1; k >= 0; --k) v = v * t + row[k];
+        if (std::abs(v) > std::abs(extreme)) extreme = v;
+      }
+      const double bound = centre(axis) + std::copysign(reach, extreme);
+      return Rejection{"waypoints",
+                       "segment " + std::to_string(m) + " (waypoints " + std::to_string(m) + " to " +
+                           std::to_string(m + 1) + ") leaves the geofence between them: " + kAxis[axis] + " reaches " +
+                           format(bound) + " m, the fence is " + format(config.geofence_min_W(axis)) + " .. " +
+                           format(config.geofence_max_W(axis)) + " m"};
+    }
+  }
+  return std::nullopt;
 }
 }  // namespace mavstack::trajectory

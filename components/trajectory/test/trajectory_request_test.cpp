@@ -46,6 +46,39 @@ TEST(PlanTrajectory, AcceptsTheSquare) {
   EXPECT_NEAR((out.plan->trajectory.sample(out.plan->trajectory.duration()).p_W - Eigen::Vector3d(0, 0, 1)).norm(), 0.0, 1e-9);
 }
 
+// Waypoints inside the fence do not make a trajectory inside it: climbing through z = 3.9 at 3 m/s
+// overshoots the 4 m ceiling between waypoints. The rejection names the segment and how far it goes;
+// the same request under a higher ceiling plans, and its sampled maximum confirms the bound.
+TEST(PlanTrajectory, RejectsASegmentThatLeavesTheGeofenceBetweenWaypoints) {
+  TrajectoryRequest r;
+  for (const auto& p : {Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(1, 0, 3.9), Eigen::Vector3d(2, 0, 2)}) {
+    WaypointRequest w;
+    w.position_W = p;
+    r.waypoints.push_back(w);
+  }
+  r.waypoints[1].derivatives_W[0] = Eigen::Vector3d(1, 0, 3);
+  r.segment_times_s = {1.5, 1.5};
+  for (const WaypointRequest& w : r.waypoints) ASSERT_LE(w.position_W.z(), fenced().geofence_max_W.z());
+  const PlanOutcome out = plan_trajectory(r, fenced());
+  ASSERT_TRUE(out.rejection.has_value());
+  EXPECT_EQ(out.rejection->key, "waypoints");
+  EXPECT_NE(out.rejection->reason.find("segment 1 (waypoints 1 to 2) leaves the geofence between them: z reaches"),
+            std::string::npos)
+      << out.rejection->message();
+
+  TrajectoryServiceConfig high = fenced();
+  high.geofence_max_W.z() = 10.0;
+  const PlanOutcome free = plan_trajectory(r, high);
+  ASSERT_TRUE(free.plan.has_value()) << free.rejection->message();
+  double z_max = 0.0;
+  const double T = free.plan->trajectory.duration();
+  for (int i = 0; i <= 3000; ++i) z_max = std::max(z_max, free.plan->trajectory.sample(T * i / 3000.0).p_W.z());
+  EXPECT_GT(z_max, 4.0);  // the excursion is real, not an artefact of the bound
+  const std::string reported = out.rejection->reason.substr(out.rejection->reason.find("reaches ") + 8);
+  EXPECT_NEAR(std::stod(reported), z_max, 1e-3 * z_max);  // certified: within the 1e-6 tolerance + printing
+  EXPECT_GE(std::stod(reported) * (1 + 1e-5), z_max);
+}
+
 // Every rejection of the service names the field and the reason: a bad request is answered with why.
 TEST(PlanTrajectory, RejectsEveryBadRequestKindWithItsReason) {
   TrajectoryRequest r = square_request();

@@ -510,6 +510,29 @@ void ConfigNode::check(bool condition, const std::string& key, const std::string
   throw ConfigError(file_, line_, column_, join(path_, key), reason);
 }
 
+double ConfigNode::read_in_range(const std::string& key, double lo, double hi,
+                                 const std::string& unit) const {
+  const double value = read_required<double>(key);
+  const auto number = [](double x) {
+    std::ostringstream text;
+    text << x;
+    return text.str();
+  };
+  check(value >= lo && value <= hi, key,
+        "must be in [" + number(lo) + ", " + number(hi) + "]" + (unit.empty() ? "" : " " + unit) +
+            ", got " + number(value));
+  return value;
+}
+
+bool ConfigNode::read_optional_in_range(const std::string& key, double* out, double lo, double hi,
+                                        const std::string& unit) const {
+  if (!has(key)) {
+    return false;
+  }
+  *out = read_in_range(key, lo, hi, unit);
+  return true;
+}
+
 void ConfigNode::fail(const std::string& reason) const {
   throw ConfigError(file_, line_, column_, path_, reason);
 }

@@ -17,6 +17,29 @@ constexpr const char* kGenericGeometry = "generic";  // the only layout that lis
 constexpr std::size_t kMaxRotors = 8;
 constexpr double kDefaultRotorSpeedUnitRpm = 50.75;  // FireFly motor controllers (Eq. 19)
 constexpr double kNotInLumpedForm = std::numeric_limits<double>::quiet_NaN();
+// Plausibility ranges: generous bounds around every multicopter from a 10 g micro drone to a heavy
+// lifter, so that a typo (1e300, a unit off by 1e6) is an error here and not NaN rotor speeds in the
+// allocator. Each is far wider than the shipped vehicles need (0.75-2.5 kg, 838-1100 rad/s).
+struct Range {
+  double lo, hi;
+  const char* unit;
+};
+constexpr Range kMass{0.01, 1000.0, "kg"};
+constexpr Range kInertiaEigenvalue{1e-7, 1e3, "kg m^2"};
+constexpr Range kArmLength{0.01, 10.0, "m"};
+constexpr Range kGravity{1.0, 30.0, "m/s^2"};  // the Moon's 1.6 to Jupiter's 24.8
+constexpr Range kForceConstant{1e-10, 1e-1, "N s^2/rad^2"};
+constexpr Range kMomentConstant{1e-5, 1.0, "m"};
+constexpr Range kSpeed{0.0, 1e4, "rad/s"};  // 95,000 rpm
+constexpr Range kTimeConstant{1e-4, 10.0, "s"};
+constexpr Range kSpeedUnitRpm{1e-3, 1e4, "rpm"};
+constexpr Range kLumpedK{1e-12, 1.0, "per rad^2/s^2"};
+constexpr double kMaxRotorDistance = 10.0;  // m from the centre
+
+double read_range(const config::ConfigNode& node, const char* key, const Range& r) {
+  return node.read_in_range(key, r.lo, r.hi, r.unit);
+}
+
 constexpr const char* kLumpedReplaces =
     "not used with 'lumped' (k of Eq. 18 replaces mass, inertia, force_constant and "
     "moment_constant)";
@@ -59,20 +82,26 @@ void check_inertia(const config::ConfigNode& parent, const Eigen::Matrix3d& iner
                "must be symmetric");
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(inertia, Eigen::EigenvaluesOnly);
   parent.check(solver.eigenvalues().minCoeff() > 0.0, "inertia", "must be positive definite");
+  parent.check(solver.eigenvalues().minCoeff() >= kInertiaEigenvalue.lo &&
+                   solver.eigenvalues().maxCoeff() <= kInertiaEigenvalue.hi,
+               "inertia",
+               "principal moments must be in [" + format_number(kInertiaEigenvalue.lo) + ", " +
+                   format_number(kInertiaEigenvalue.hi) + "] " + kInertiaEigenvalue.unit);
 }
 
 RotorDescription read_rotor(const config::ConfigNode& node, bool lumped) {
   node.reject_unknown_keys({"position", "spin", "moment_constant"});
   RotorDescription rotor;
   rotor.position_B = node.read_required<Eigen::Vector3d>("position");
+  node.check(rotor.position_B.norm() <= kMaxRotorDistance, "position",
+             "must be within " + format_number(kMaxRotorDistance) + " m of the centre");
   rotor.spin = node.read_required<int>("spin");
   node.check(rotor.spin == 1 || rotor.spin == -1, "spin",
              "must be +1 (counter-clockwise) or -1 (clockwise)");
   if (node.has("moment_constant")) {
     // In the lumped form k_wz already holds k_m; a per-rotor value would have nothing to scale.
     node.check(!lumped, "moment_constant", "not used with 'lumped' (k_wz holds k_m)");
-    rotor.moment_constant = node.read_required<double>("moment_constant");
-    node.check(*rotor.moment_constant > 0.0, "moment_constant", "must be > 0");
+    rotor.moment_constant = read_range(node, "moment_constant", kMomentConstant);
   }
   return rotor;
 }
@@ -82,8 +111,7 @@ void read_lumped_section(const config::ConfigNode& node, VehicleDescription* d) 
   const char* keys[] = {"k_wx", "k_wy", "k_wz", "k_T"};
   Eigen::Vector4d k;
   for (int i = 0; i < 4; ++i) {
-    k[i] = node.read_required<double>(keys[i]);
-    node.check(k[i] > 0.0, keys[i], "must be > 0");
+    k[i] = read_range(node, keys[i], kLumpedK);
   }
   d->lumped_k = k;
 }
@@ -98,24 +126,19 @@ void read_rotor_section(const config::ConfigNode& node, VehicleDescription* d) {
     d->rotor_force_constant = kNotInLumpedForm;
     d->rotor_moment_constant = kNotInLumpedForm;
   } else {
-    d->rotor_force_constant = node.read_required<double>("force_constant");
-    d->rotor_moment_constant = node.read_required<double>("moment_constant");
-    node.check(d->rotor_force_constant > 0.0, "force_constant", "must be > 0");
-    node.check(d->rotor_moment_constant > 0.0, "moment_constant", "must be > 0");
+    d->rotor_force_constant = read_range(node, "force_constant", kForceConstant);
+    d->rotor_moment_constant = read_range(node, "moment_constant", kMomentConstant);
   }
-  d->rotor_speed_min_rad_s = node.read_required<double>("speed_min");
-  d->rotor_speed_max_rad_s = node.read_required<double>("speed_max");
-  d->motor_time_constant_up_s = node.read_required<double>("time_constant_up");
-  d->motor_time_constant_down_s = node.read_required<double>("time_constant_down");
+  d->rotor_speed_min_rad_s = read_range(node, "speed_min", kSpeed);
+  d->rotor_speed_max_rad_s = read_range(node, "speed_max", kSpeed);
+  d->motor_time_constant_up_s = read_range(node, "time_constant_up", kTimeConstant);
+  d->motor_time_constant_down_s = read_range(node, "time_constant_down", kTimeConstant);
   double unit_rpm = kDefaultRotorSpeedUnitRpm;
-  node.read_optional("speed_unit_rpm", &unit_rpm);
+  node.read_optional_in_range("speed_unit_rpm", &unit_rpm, kSpeedUnitRpm.lo, kSpeedUnitRpm.hi,
+                              kSpeedUnitRpm.unit);
 
-  node.check(d->rotor_speed_min_rad_s >= 0.0, "speed_min", "must be >= 0");
   node.check(d->rotor_speed_max_rad_s > d->rotor_speed_min_rad_s, "speed_max",
              "must be > speed_min (" + format_number(d->rotor_speed_min_rad_s) + ")");
-  node.check(d->motor_time_constant_up_s > 0.0, "time_constant_up", "must be > 0");
-  node.check(d->motor_time_constant_down_s > 0.0, "time_constant_down", "must be > 0");
-  node.check(unit_rpm > 0.0, "speed_unit_rpm", "must be > 0");
   d->rotor_speed_unit_rad_s = unit_rpm / 60.0 * 2.0 * EIGEN_PI;  // Eq. 19
 }
 
@@ -171,15 +194,12 @@ VehicleDescription load_vehicle_description(const config::ConfigNode& node) {
     d.mass_kg = kNotInLumpedForm;
     d.inertia_kgm2.setConstant(kNotInLumpedForm);
   } else {
-    d.mass_kg = node.read_required<double>("mass");
+    d.mass_kg = read_range(node, "mass", kMass);
     d.inertia_kgm2 = read_inertia(node.child("inertia"));
-    node.check(d.mass_kg > 0.0, "mass", "must be > 0");
     check_inertia(node, d.inertia_kgm2);
   }
-  d.arm_length_m = node.read_required<double>("arm_length");
-  node.read_optional("gravity", &d.gravity_m_s2);
-  node.check(d.arm_length_m > 0.0, "arm_length", "must be > 0");
-  node.check(d.gravity_m_s2 > 0.0, "gravity", "must be > 0");
+  d.arm_length_m = read_range(node, "arm_length", kArmLength);
+  node.read_optional_in_range("gravity", &d.gravity_m_s2, kGravity.lo, kGravity.hi, kGravity.unit);
 
   read_rotor_section(node.child("rotor"), &d);
   read_allocation_section(node.child("allocation"), &d);

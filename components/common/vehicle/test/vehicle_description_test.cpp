@@ -163,21 +163,27 @@ struct BadLine {
 TEST(VehicleDescriptionValidation, RejectsOutOfRangeScalars) {
   const BadLine cases[] = {
       {1, "name: ''", "v.yaml:1:7: name: must not be empty"},
-      {2, "mass: -1.5", "v.yaml:2:7: mass: must be > 0"},
-      {4, "arm_length: 0", "v.yaml:4:13: arm_length: must be > 0"},
-      {6, "  force_constant: -1", "v.yaml:6:19: rotor.force_constant: must be > 0"},
-      {7, "  moment_constant: 0", "v.yaml:7:20: rotor.moment_constant: must be > 0"},
-      {8, "  speed_min: -1", "v.yaml:8:14: rotor.speed_min: must be >= 0"},
+      {2, "mass: -1.5", "v.yaml:2:7: mass: must be in [0.01, 1000] kg, got -1.5"},
+      {4, "arm_length: 0", "v.yaml:4:13: arm_length: must be in [0.01, 10] m, got 0"},
+      {6, "  force_constant: -1", "v.yaml:6:19: rotor.force_constant: must be in [1e-10, 0.1] N s^2/rad^2, got -1"},
+      {7, "  moment_constant: 0", "v.yaml:7:20: rotor.moment_constant: must be in [1e-05, 1] m, got 0"},
+      {8, "  speed_min: -1", "v.yaml:8:14: rotor.speed_min: must be in [0, 10000] rad/s, got -1"},
       {9, "  speed_max: 100", "v.yaml:9:14: rotor.speed_max: must be > speed_min (100)"},
       {9, "  speed_max: 50", "v.yaml:9:14: rotor.speed_max: must be > speed_min (100)"},
-      {10, "  time_constant_up: 0", "v.yaml:10:21: rotor.time_constant_up: must be > 0"},
-      {11, "  time_constant_down: 0", "v.yaml:11:23: rotor.time_constant_down: must be > 0"},
+      {10, "  time_constant_up: 0", "v.yaml:10:21: rotor.time_constant_up: must be in [0.0001, 10] s, got 0"},
+      {11, "  time_constant_down: 0", "v.yaml:11:23: rotor.time_constant_down: must be in [0.0001, 10] s, got 0"},
       {11, "  time_constant_down: 0.025\n  speed_unit_rpm: -5",
-       "v.yaml:12:19: rotor.speed_unit_rpm: must be > 0"},
+       "v.yaml:12:19: rotor.speed_unit_rpm: must be in [0.001, 10000] rpm, got -5"},
       {13, "  geometry: hexa-x",
        "v.yaml:13:13: allocation.geometry: must be an identifier (letters, digits, '_'), got "
        "'hexa-x'"},
-      {13, "  geometry: hexa_x\ngravity: 0", "v.yaml:14:10: gravity: must be > 0"},
+      {13, "  geometry: hexa_x\ngravity: 0", "v.yaml:14:10: gravity: must be in [1, 30] m/s^2, got 0"},
+      // Absurd but finite values: rejected with the plausible range instead of NaN rotor speeds later.
+      {9, "  speed_max: 1e300", "v.yaml:9:14: rotor.speed_max: must be in [0, 10000] rad/s, got 1e+300"},
+      {2, "mass: 1e6", "v.yaml:2:7: mass: must be in [0.01, 1000] kg, got 1e+06"},
+      {6, "  force_constant: 1e-300",
+       "v.yaml:6:19: rotor.force_constant: must be in [1e-10, 0.1] N s^2/rad^2, got 1e-300"},
+      {10, "  time_constant_up: 1e9", "v.yaml:10:21: rotor.time_constant_up: must be in [0.0001, 10] s, got 1e+09"},
   };
   for (const BadLine& c : cases) {
     EXPECT_EQ(error_of(with_line(kHexa, c.line, c.text)), c.expected) << "line " << c.text;
@@ -192,6 +198,8 @@ TEST(VehicleDescriptionValidation, RejectsNonSpdInertia) {
             "v.yaml:3:10: inertia: must be symmetric");
   EXPECT_EQ(error_of(with_line(kHexa, 3, "inertia: [1, 2, 3, 4]")),
             "v.yaml:3:10: inertia: expected [Ixx, Iyy, Izz] or a 3x3 matrix, got 4 numbers");
+  EXPECT_EQ(error_of(with_line(kHexa, 3, "inertia: [1e9, 1e9, 1e9]")),
+            "v.yaml:3:10: inertia: principal moments must be in [1e-07, 1000] kg m^2");
 }
 
 // NaN is rejected wherever a number is read, including inside sequences of the rotor list.
@@ -360,7 +368,7 @@ TEST(VehicleDescriptionLumped, RejectsMixedFormsAndBadK) {
             "v.yaml:3:10: inertia" + replaces);
   EXPECT_EQ(error_of(with_line(kLumped, 9, "  speed_min: 100\n  force_constant: 8e-6")),
             "v.yaml:10:19: rotor.force_constant" + replaces);
-  EXPECT_EQ(error_of(with_line(kLumped, 6, "  k_wz: -2.5e-06")), "v.yaml:6:9: lumped.k_wz: must be > 0");
+  EXPECT_EQ(error_of(with_line(kLumped, 6, "  k_wz: -2.5e-06")), "v.yaml:6:9: lumped.k_wz: must be in [1e-12, 1] per rad^2/s^2, got -2.5e-06");
   EXPECT_EQ(error_of(with_line(kLumped, 7, "  # k_T left out")),
             "v.yaml:4:3: lumped: missing required key 'k_T'");
   EXPECT_EQ(error_of(with_line(kLumped, 7, "  k_T: 6.7e-06\n  k_z: 1")),
@@ -377,7 +385,7 @@ TEST(VehicleDescriptionLumped, PerRotorMomentConstant) {
   EXPECT_EQ(*d.rotors[0].moment_constant, 0.02);
   EXPECT_FALSE(d.rotors[1].moment_constant.has_value());
   EXPECT_EQ(error_of(with_line(kGeneric, 15, "    - {position: [0.12, -0.12, 0.0], spin: 1, moment_constant: 0}")),
-            "v.yaml:15:64: allocation.rotors[0].moment_constant: must be > 0");
+            "v.yaml:15:64: allocation.rotors[0].moment_constant: must be in [1e-05, 1] m, got 0");
 }
 
 // failed_rotors: numbers from 1, each once.

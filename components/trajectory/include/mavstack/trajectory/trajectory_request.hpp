@@ -76,4 +76,10 @@ PlanProblem to_problem(const TrajectoryRequest& request);
 /// Validates, then plans with the request's times or with time allocation. Never throws for a bad
 /// request: every failure is a Rejection.
 PlanOutcome plan_trajectory(const TrajectoryRequest& request, const TrajectoryServiceConfig& config);
+
+/// The first segment whose position leaves the geofence between its ends, if any. Certified, not
+/// sampled: lo <= p(t) <= hi on an axis iff |p(t) - c| <= h (c the fence centre, h its half width),
+/// and max |p(t) - c| is bounded by the same Bernstein bound the time scaling uses for its limits
+/// (max_abs_derivative with n = 0), so no excursion between samples can be missed.
+std::optional<Rejection> geofence_violation(const PiecewisePolynomial& trajectory, const TrajectoryServiceConfig& config);
 }  // namespace mavstack::trajectory

@@ -102,6 +102,13 @@ class ConfigNode {
     return true;
   }
 
+  /// A number that must lie in [lo, hi] (a plausibility range; `unit` is named in the message).
+  /// @throws ConfigError at the key: missing, not a finite number, or "must be in [lo, hi] unit".
+  double read_in_range(const std::string& key, double lo, double hi, const std::string& unit) const;
+  /// As read_in_range, for an optional key: absent returns false and leaves *out untouched.
+  bool read_optional_in_range(const std::string& key, double* out, double lo, double hi,
+                              const std::string& unit) const;
+
   /// @throws ConfigError at the first key not in `known` (at that key's own line), or at this
   /// node if it is not a map.
   void reject_unknown_keys(std::initializer_list<std::string_view> known) const;
