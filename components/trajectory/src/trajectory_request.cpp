@@ -176,7 +176,9 @@ std::optional<Rejection> geofence_violation(const PiecewisePolynomial& trajector
       for (int k = 0; k < count; ++k) row[k] = s.coefficients(axis, k);
       row[0] -= centre(axis);
       const double reach = max_abs_derivative(row, count, s.duration_s, 0, kTol);
-      if (reach <= half(axis)) continue;
+      // Touching the fence is allowed (a take-off from the floor z = min); the bound's own tolerance is
+      // accepted with it: at most 1e-6 of the half width beyond the fence.
+      if (reach <= half(axis) * (1.0 + kTol) + 1e-12) continue;
       // Name the side: the sign of p - c at the largest of a fine sample (the bound says how far).
       double extreme = 0.0;
       for (int i = 0; i <= 256; ++i) {

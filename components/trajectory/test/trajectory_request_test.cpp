@@ -77,6 +77,15 @@ TEST(PlanTrajectory, RejectsASegmentThatLeavesTheGeofenceBetweenWaypoints) {
   const std::string reported = out.rejection->reason.substr(out.rejection->reason.find("reaches ") + 8);
   EXPECT_NEAR(std::stod(reported), z_max, 1e-3 * z_max);  // certified: within the 1e-6 tolerance + printing
   EXPECT_GE(std::stod(reported) * (1 + 1e-5), z_max);
+
+  // Touching the fence is not leaving it: a take-off from the floor z = 0 plans.
+  TrajectoryRequest takeoff;
+  takeoff.waypoints.resize(2);
+  takeoff.waypoints[0].position_W = Eigen::Vector3d(0, 0, 0);
+  takeoff.waypoints[1].position_W = Eigen::Vector3d(0, 0, 1);
+  takeoff.limits.max[0] = 1.0;
+  const PlanOutcome up = plan_trajectory(takeoff, fenced());
+  EXPECT_TRUE(up.plan.has_value()) << up.rejection->message();
 }
 
 // Every rejection of the service names the field and the reason: a bad request is answered with why.
