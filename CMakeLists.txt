@@ -13,6 +13,10 @@ endif()
 option(MAVSTACK_WERROR "Treat warnings as errors (on in CI)" OFF)
 option(MAVSTACK_BUILD_TESTS "Build the tests" ON)
 option(MAVSTACK_BUILD_BENCHMARKS "Build the benchmarks" ON)
+# libFuzzer harnesses (tests/fuzz, ctest -L fuzz): all of our code coverage-instrumented. Clang only; combine
+# with sanitizers through CMAKE_CXX_FLAGS or MAVSTACK_SANITIZE (docs/ROBUSTNESS.md, "Fuzzing").
+option(MAVSTACK_FUZZ "Build the libFuzzer harnesses (clang only)" OFF)
+set(MAVSTACK_FUZZ_SECONDS 60 CACHE STRING "Fuzzing time of each ctest fuzz.<target> (s)")
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -25,6 +29,20 @@ if(MAVSTACK_WERROR)
   list(APPEND MAVSTACK_WARNINGS -Werror)
 endif()
 add_compile_options("$<$<COMPILE_LANGUAGE:CXX>:${MAVSTACK_WARNINGS}>")
+
+if(MAVSTACK_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang" OR NOT CMAKE_C_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "MAVSTACK_FUZZ=ON needs clang (libFuzzer), not ${CMAKE_CXX_COMPILER_ID} "
+                        "${CMAKE_CXX_COMPILER_VERSION}: configure a new build folder with "
+                        "CC=clang-14 CXX=clang++-14 (Debian: clang-14 libfuzzer-14-dev, scripts/install-deps.sh)")
+  endif()
+  if(NOT MAVSTACK_BUILD_TESTS)
+    message(FATAL_ERROR "MAVSTACK_FUZZ=ON needs MAVSTACK_BUILD_TESTS=ON (the harnesses are tests)")
+  endif()
+  # Coverage feedback in every object of ours, generated code included; the harnesses add the libFuzzer
+  # runtime when they link (-fsanitize=fuzzer, tests/fuzz). Nothing else links a runtime for it.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)

@@ -15,6 +15,7 @@ packages=(
   python3                                          # checkers of some CLI tests
   python3-yaml                                     # scripts/latency_chain_bench.py reads deployment files
   gnuplot-nox                                      # plots of `mav report`
+  clang-14 libfuzzer-14-dev libclang-rt-14-dev     # MAVSTACK_FUZZ: libFuzzer harnesses, sanitizer runtimes
 )
 command -v node >/dev/null 2>&1 && command -v npm >/dev/null 2>&1 || packages+=(nodejs npm)
 

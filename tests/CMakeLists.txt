@@ -320,3 +320,8 @@ add_test(NAME mav_report_compressed_same
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/report/compare_compressed.py ${mav}
           ${CMAKE_CURRENT_SOURCE_DIR}/report/short.yaml 132 ${CMAKE_CURRENT_BINARY_DIR}/compressed_same)
 set_tests_properties(mav_report_compressed_same PROPERTIES TIMEOUT 600)
+
+# libFuzzer harnesses (MAVSTACK_FUZZ=ON, clang): ctest -L fuzz, scripts/fuzz.sh.
+if(MAVSTACK_FUZZ)
+  add_subdirectory(fuzz)
+endif()

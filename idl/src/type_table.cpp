@@ -129,6 +129,8 @@ bool deserialize_cdr(const TypeEntry& type, const std::uint8_t* data, std::size_
   std::unique_ptr<eprosima::fastdds::dds::TopicDataType> support(type.create_type_support());
   // No sample within the IDL's bounds is longer than the type's maximum (what Fast DDS itself accepts).
   if (size > support->m_typeSize) return false;
+  // Shorter than the encapsulation header: nothing to decode (and an empty payload has no buffer to copy into).
+  if (size < 4) return false;
   if (&type == &type_entry<Trajectory>() && !trajectory_length_within_bound(data, size)) return false;
   eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(size));
   std::memcpy(payload.data, data, size);

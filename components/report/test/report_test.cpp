@@ -436,6 +436,19 @@ TEST(FlightReport, TruncatedFileIsAnalysedUpToTheCut) {
   EXPECT_EQ(r.warnings.size(), short_phases);
 }
 
+// A sample shorter than the 4-byte encapsulation header, empty included, is undecodable (fuzz_cdr: an empty one
+// was copied from a null payload buffer, undefined behaviour).
+TEST(RecordingLoader, SamplesShorterThanTheirHeaderAreUndecodable) {
+  const std::uint8_t bytes[4] = {0x00, 0x01, 0x00, 0x00};  // CDR_LE header, no body
+  for (const msg::TypeEntry& type : msg::type_table()) {
+    void* sample = type.create_sample();
+    for (std::size_t size = 0; size < 4; ++size) {
+      EXPECT_FALSE(msg::deserialize_cdr(type, size == 0 ? nullptr : bytes, size, sample)) << type.name << ", " << size;
+    }
+    type.destroy_sample(sample);
+  }
+}
+
 // The decoder enforces the IDL's sequence bounds (Fast CDR's generated code does not): a Trajectory up to
 // 256 segments decodes; one claiming more, even with the bytes for one byte per element, does not.
 TEST(RecordingLoader, SequencesOverTheirIdlBoundAreUndecodable) {

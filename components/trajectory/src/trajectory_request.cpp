@@ -7,6 +7,9 @@
 namespace mavstack::trajectory {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
+// Consecutive waypoints closer than this are one point: a segment of 1e-43 m (found by fuzzing) plans in
+// subnormal numbers, where the solve loses its relative accuracy and the joints are no longer continuous.
+constexpr double kMinWaypointSpacing = 1e-6;  // m
 constexpr const char* kDerivativeKeys[4] = {"velocity", "acceleration", "jerk", "snap"};
 
 std::string waypoint_key(std::size_t k, const char* field) {
@@ -54,7 +57,7 @@ std::optional<Rejection> validate_request(const TrajectoryRequest& request, cons
       return Rejection{waypoint_key(k, "position"), vec(p) + " is outside the geofence " + vec(config.geofence_min_W) +
                                                         " .. " + vec(config.geofence_max_W)};
     }
-    if (k > 0 && p == wps[k - 1].position_W) {
+    if (k > 0 && (p - wps[k - 1].position_W).norm() < kMinWaypointSpacing) {
       return Rejection{waypoint_key(k, "position"), "repeats the previous waypoint " + vec(p)};
     }
   }

@@ -65,6 +65,10 @@ TEST(PlanTrajectory, RejectsEveryBadRequestKindWithItsReason) {
   r = square_request();
   r.waypoints[3].position_W = r.waypoints[2].position_W;
   expect_rejected(r, "waypoints[3].position", "repeats the previous waypoint");
+  // Closer than 1 um is the same point (fuzz_trajectory: 1e-43 m apart planned in subnormal numbers).
+  r = square_request();
+  r.waypoints[3].position_W = r.waypoints[2].position_W + Eigen::Vector3d(1.3e-43, 0.0, 0.0);
+  expect_rejected(r, "waypoints[3].position", "repeats the previous waypoint");
 
   r = square_request();
   r.limits.max[1] = 0.0;

@@ -61,7 +61,7 @@ struct PlanOutcome {
 
 /// First reason the request cannot be planned, checked in this order: fewer than 2 waypoints, more
 /// segments than config.max_segments, a non-finite value, a non-positive (or NaN) limit or segment
-/// time, a waypoint outside the geofence, repeated consecutive waypoints (same position), a degree
+/// time, a waypoint outside the geofence, repeated consecutive waypoints (less than 1 um apart), a degree
 /// outside minimum_degree()..kMaxDegree, a segment time count other than M, neither times nor
 /// limits, a fixed derivative above its limit (time allocation only; fixed times ignore limits).
 std::optional<Rejection> validate_request(const TrajectoryRequest& request, const TrajectoryServiceConfig& config);
