@@ -35,6 +35,29 @@ constexpr double kLastResortWeights[4] = {1e3, 1e3, 1.0, 1e6};
 
 bool differs(double a, double b) { return std::abs(a - b) > kModifiedTolerance * (1.0 + std::abs(b)); }
 
+// A normalized request beyond this is unattainable by orders of magnitude (|A x| <= 8 for x in [0, 1]).
+constexpr double kMaxNormalizedRequest = 1e6;
+
+// v = diag(k)^-1 u_i / n_max^2 bounded by kMaxNormalizedRequest as degrade() would treat it: yaw and thrust
+// clamped, roll and pitch scaled together (direction kept). A finite u_i near DBL_MAX otherwise overflows
+// to an infinite v, and the LPs to NaN speeds (found by fuzz_allocator: roll -4.9e304 rad/s^2).
+Eigen::Vector4d normalized_request(const Eigen::Vector4d& u_i, const Eigen::Vector4d& k, double scale) {
+  Eigen::Vector4d v = u_i.cwiseQuotient(k) / scale;
+  if ((v.array().abs() <= kMaxNormalizedRequest).all()) return v;  // every request that can matter
+  for (const int row : {kYaw, kThrust}) v(row) = std::clamp(v(row), -kMaxNormalizedRequest, kMaxNormalizedRequest);
+  const double m = std::max(std::abs(u_i(kRoll)), std::abs(u_i(kPitch)));
+  if (m > 0.0) {
+    // The direction from u_i / m (components in [-1, 1]), which cannot overflow.
+    const Eigen::Vector2d direction(u_i(kRoll) / m / k(kRoll) / scale, u_i(kPitch) / m / k(kPitch) / scale);
+    const double length = direction.norm();
+    if (m > kMaxNormalizedRequest / length) {
+      v(kRoll) = direction(0) / length * kMaxNormalizedRequest;
+      v(kPitch) = direction(1) / length * kMaxNormalizedRequest;
+    }
+  }
+  return v;
+}
+
 }  // namespace
 
 Allocator::Allocator(const Geometry& geometry, const AllocatorParameters& parameters)
@@ -348,7 +371,7 @@ AllocationResult Allocator::allocate(const Eigen::Vector4d& u_i) const {
     result.saturated = true;
     result.modified = kModifiedYaw | kModifiedRollPitch | kModifiedThrust;
   } else if (active_count_ > 0) {
-    const Eigen::Vector4d v = u_i.cwiseQuotient(parameters_.k) / scale_;
+    const Eigen::Vector4d v = normalized_request(u_i, parameters_.k, scale_);
     x = pinv_active_ * v;  // Eq. (17)
     // With a failure set of rank < 4, A^+ v is only the least-squares fit: check it is exact.
     const bool exact = (a_active_ * x - v).cwiseAbs().maxCoeff() <= detail::kLpTolerance;

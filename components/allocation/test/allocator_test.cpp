@@ -315,6 +315,26 @@ TEST(Allocator, NonFiniteRequestIdlesAndAllFailedStops) {
   EXPECT_THROW(allocator.set_failed_rotors({true}), std::invalid_argument);
 }
 
+// Huge finite requests (near DBL_MAX once divided by k) saturate like large ones: finite speeds within the
+// limits, roll and pitch scaled together with their direction kept (fuzz_allocator found NaN speeds).
+TEST(AllocatorSaturation, HugeFiniteRequestsSaturateWithinLimits) {
+  for (const char* g : kGeometries) {
+    Allocator allocator = allocator_of(g);
+    for (const double huge : {1e30, 1e300, -4.9e304, 1.7e308}) {
+      for (const Eigen::Vector4d& u_i : {Eigen::Vector4d(huge, 0.009, 0.065, 0.0), Eigen::Vector4d(huge, -huge / 2, 0, kG),
+                                         Eigen::Vector4d(0, 0, huge, kG), Eigen::Vector4d(0, 0, 0, huge)}) {
+        const AllocationResult r = allocator.allocate(u_i);
+        EXPECT_TRUE(r.saturated) << g << " " << u_i.transpose();
+        EXPECT_TRUE(r.achieved.allFinite()) << g << " " << u_i.transpose();
+        expect_within_limits(r, allocator, g);
+        if (u_i(1) != 0.0 && std::abs(u_i(1)) > 1.0 && r.achieved(0) != 0.0) {
+          EXPECT_NEAR(r.achieved(1) / r.achieved(0), u_i(1) / u_i(0), 1e-6) << g;
+        }
+      }
+    }
+  }
+}
+
 // The lumped form (firefly_lumped.yaml, the paper's identified k) hovers at sum n^2 = g / k_T.
 TEST(Allocator, LumpedFireFlyHovers) {
   GeometryRegistry registry = builtin_registry();
