@@ -1,5 +1,6 @@
 #include "mavstack/trajectory/trajectory_request.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -93,6 +94,43 @@ std::optional<Rejection> validate_request(const TrajectoryRequest& request, cons
   return std::nullopt;
 }
 
+namespace {
+// Derivatives 0..4 of one axis of a segment at local time t, and the sums of their terms' magnitudes: the
+// scale a rounding error in them is relative to.
+void joint_values(const Segment& s, int axis, double t, double* value, double* scale) {
+  const Eigen::VectorXd c = s.coefficients.row(axis).transpose();
+  const Eigen::VectorXd a = c.cwiseAbs();
+  evaluate_derivatives(c.data(), static_cast<int>(c.size()), t, value, kJointValues);
+  evaluate_derivatives(a.data(), static_cast<int>(a.size()), t, scale, kJointValues);
+}
+
+// The first joint where the solution misses Eqs. (24)-(25) by more than rounding: a fixed value or a
+// continuity. Requests whose distances or durations lie dozens of orders of magnitude apart (found by
+// fuzz_trajectory: a waypoint at 1.6e69 m) solve to finite coefficients that no longer meet them.
+std::optional<std::size_t> inexact_joint(const PlanProblem& problem, const PiecewisePolynomial& trajectory) {
+  constexpr double kRelTol = 1e-6;  // of the terms' magnitudes
+  constexpr double kAbsTol = 1e-12;  // m, m/s^n: below any physical meaning
+  const auto& segs = trajectory.segments();
+  const auto close = [](double a, double b, double scale) { return std::abs(a - b) <= kRelTol * scale + kAbsTol; };
+  for (std::size_t k = 0; k < problem.waypoints.size(); ++k) {
+    for (int axis = 0; axis < kAxes; ++axis) {
+      const JointConstraint& c = problem.waypoints[k][static_cast<std::size_t>(axis)];
+      double before[kJointValues], sb[kJointValues], after[kJointValues], sa[kJointValues];
+      if (k > 0) joint_values(segs[k - 1], axis, segs[k - 1].duration_s, before, sb);
+      if (k < segs.size()) joint_values(segs[k], axis, 0.0, after, sa);
+      for (int n = 0; n < kJointValues; ++n) {
+        const double target = c.value[static_cast<std::size_t>(n)];
+        const bool fixed = c.fixed[static_cast<std::size_t>(n)];
+        if (k > 0 && fixed && !close(before[n], target, std::max(sb[n], std::abs(target)))) return k;
+        if (k < segs.size() && fixed && !close(after[n], target, std::max(sa[n], std::abs(target)))) return k;
+        if (k > 0 && k < segs.size() && !close(before[n], after[n], std::max(sb[n], sa[n]))) return k;
+      }
+    }
+  }
+  return std::nullopt;
+}
+}  // namespace
+
 std::vector<double> unwrapped_yaw(const std::vector<WaypointRequest>& waypoints) {
   std::vector<double> out(waypoints.size(), 0.0);
   double previous = 0.0;
@@ -151,6 +189,12 @@ PlanOutcome plan_trajectory(const TrajectoryRequest& request, const TrajectorySe
       result = allocate_times(planner, to_problem(request), request.limits, options, &planned.allocation);
     } else {
       result = planner.plan(to_problem(request));
+    }
+    if (const auto k = inexact_joint(to_problem(request), result.trajectory)) {
+      out.rejection = Rejection{waypoint_key(*k, "position"),
+                                "the plan misses its constraints here beyond rounding: distances or durations too far "
+                                "apart in magnitude"};
+      return out;
     }
     planned.trajectory = std::move(result.trajectory);
     planned.cost = result.cost;

@@ -202,6 +202,8 @@ ConfigError::ConfigError(std::string file, int line, int column, std::string key
       key_path_(std::move(key_path)),
       reason_(std::move(reason)) {}
 
+ConfigNode::ConfigNode(const ConfigNode& other) = default;
+
 ConfigNode::ConfigNode(YAML::Node node, std::string file, std::string path, YAML::Mark mark)
     : node_(std::move(node)),
       file_(std::move(file)),

@@ -73,7 +73,9 @@ std::vector<double> unwrapped_yaw(const std::vector<WaypointRequest>& waypoints)
 /// The fixed-times problem of a (valid) request: rest at the ends unless derivatives are given.
 PlanProblem to_problem(const TrajectoryRequest& request);
 
-/// Validates, then plans with the request's times or with time allocation. Never throws for a bad
+/// Validates, then plans with the request's times or with time allocation, and rejects a plan that misses
+/// a fixed value or a continuity of Eqs. (24)-(25) beyond rounding (1e-6 of its terms' magnitudes), as
+/// requests with distances or durations dozens of orders of magnitude apart do. Never throws for a bad
 /// request: every failure is a Rejection.
 PlanOutcome plan_trajectory(const TrajectoryRequest& request, const TrajectoryServiceConfig& config);
 }  // namespace mavstack::trajectory

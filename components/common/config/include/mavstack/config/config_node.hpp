@@ -53,6 +53,9 @@ class ConfigNode {
   /// resolve_path() name the overlay's source for its values and the base file for the rest.
   /// @throws ConfigError at the first of the two that is neither a map nor null.
   static ConfigNode merged(const ConfigNode& base, const ConfigNode& overlay);
+  // Out of line: YAML::Node's copy constructor is defined in yaml-cpp headers this one does not include, and
+  // clang (unlike gcc) left it undefined in libraries that copy a ConfigNode without them.
+  ConfigNode(const ConfigNode& other);
 
 
   const std::string& file() const { return file_; }
