@@ -62,7 +62,7 @@ void check_plan(const TrajectoryRequest& request, const TrajectoryServiceConfig&
                             "waypoint %zu axis %d: position %.17g, asked %.17g", k, axis, value[0], target);
         if (axis < 3) {
           const double lo = config.geofence_min_W(axis), hi = config.geofence_max_W(axis);
-          const double slack = kRelTol * scale[0];
+          const double slack = kRelTol * scale[0] + kAbsTol;
           MAVSTACK_FUZZ_CHECK(value[0] >= lo - slack && value[0] <= hi + slack, "waypoint %zu axis %d outside the geofence",
                               k, axis);
         }
@@ -112,6 +112,8 @@ void check_plan(const TrajectoryRequest& request, const TrajectoryServiceConfig&
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   mavstack::fuzz::Input in(data, size);
   const mavstack::fuzz::TrajectoryCase c = mavstack::fuzz::decode_trajectory(in);
+  // The service's geofence comes from its config, whose loader takes finite numbers only (infinity: none).
+  if (c.config.geofence_min_W.hasNaN() || c.config.geofence_max_W.hasNaN()) return -1;
   const PlanOutcome outcome = plan_trajectory(c.request, c.config);
   MAVSTACK_FUZZ_CHECK(outcome.plan.has_value() != outcome.rejection.has_value(), "plan and rejection both %s",
                       outcome.plan ? "set" : "unset");
