@@ -30,9 +30,12 @@ using namespace mavstack::fuzz;
 using mavstack::config::ConfigError;
 using mavstack::config::ConfigNode;
 
-// Conversions of every scalar and sequence below `node`, each allowed to fail with a ConfigError.
-void walk(const ConfigNode& node, int depth) {
+// Conversions of the scalars and sequences below `node`, each allowed to fail with a ConfigError, for the
+// first 10,000 nodes: a tree may expand aliases to 1,000,000, and five conversions (most of them throwing)
+// per node would be this walk's cost, not the loader's.
+void walk(const ConfigNode& node, int depth, int* budget) {
   if (depth > 70) std::abort();  // load_string caps nesting at 64
+  if (--*budget < 0) return;
   auto attempt = [](auto&& f) {
     try {
       f();
@@ -40,12 +43,12 @@ void walk(const ConfigNode& node, int depth) {
     }
   };
   if (node.is_map()) {
-    for (const std::string& key : node.keys()) walk(node.child(key), depth + 1);
+    for (const std::string& key : node.keys()) walk(node.child(key), depth + 1, budget);
   } else if (node.is_sequence()) {
     attempt([&] { node.as<std::vector<double>>(); });
     attempt([&] { node.as<Eigen::Vector3d>(); });
     attempt([&] { node.as<Eigen::Matrix3d>(); });
-    for (std::size_t i = 0; i < node.size(); ++i) walk(node.at(i), depth + 1);
+    for (std::size_t i = 0; i < node.size(); ++i) walk(node.at(i), depth + 1, budget);
   } else {
     attempt([&] { node.as<double>(); });
     attempt([&] { node.as<int>(); });
@@ -86,7 +89,8 @@ void load(int kind, std::uint8_t sub, const ConfigNode& root) {
       MAVSTACK_FUZZ_CHECK(again.to_flow_yaml() == flow, "flow YAML does not round-trip: '%s' -> '%s'", flow.c_str(),
                           again.to_flow_yaml().c_str());
       if ((root.is_map() || root.is_null())) ConfigNode::merged(root, root);
-      walk(root, 0);
+      int budget = 10000;
+      walk(root, 0, &budget);
     }
   }
 }
