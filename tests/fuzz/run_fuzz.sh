@@ -27,7 +27,7 @@ mkdir -p "$work/corpus"
 log=$work/fuzz.log
 status=0
 "$harness" "${options[@]}" -max_total_time="$seconds" -artifact_prefix="$work/" "$work/corpus" >"$log" 2>&1 || status=$?
-grep -E '^#[0-9]+ +DONE|^stat::number_of_executed_units|^stat::peak_rss_mb|^Done' "$log" || true
+grep -E '^#[0-9]+[[:space:]]+DONE|^stat::number_of_executed_units|^stat::peak_rss_mb|^Done' "$log" || true
 findings=("$work"/crash-* "$work"/leak-* "$work"/timeout-* "$work"/oom-* "$work"/slow-unit-*)
 if ((status != 0)); then
   tail -n 60 "$log"
