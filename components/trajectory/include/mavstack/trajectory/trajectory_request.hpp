@@ -61,7 +61,7 @@ struct PlanOutcome {
 
 /// First reason the request cannot be planned, checked in this order: fewer than 2 waypoints, more
 /// segments than config.max_segments, a non-finite value, a non-positive (or NaN) limit or segment
-/// time, a waypoint outside the geofence, repeated consecutive waypoints (same position), a degree
+/// time, a waypoint outside the geofence, repeated consecutive waypoints (less than 1 um apart), a degree
 /// outside minimum_degree()..kMaxDegree, a segment time count other than M, neither times nor
 /// limits, a fixed derivative above its limit (time allocation only; fixed times ignore limits).
 std::optional<Rejection> validate_request(const TrajectoryRequest& request, const TrajectoryServiceConfig& config);
@@ -73,7 +73,9 @@ std::vector<double> unwrapped_yaw(const std::vector<WaypointRequest>& waypoints)
 /// The fixed-times problem of a (valid) request: rest at the ends unless derivatives are given.
 PlanProblem to_problem(const TrajectoryRequest& request);
 
-/// Validates, then plans with the request's times or with time allocation. Never throws for a bad
+/// Validates, then plans with the request's times or with time allocation, and rejects a plan that misses
+/// a fixed value or a continuity of Eqs. (24)-(25) beyond rounding (1e-6 of its terms' magnitudes), as
+/// requests with distances or durations dozens of orders of magnitude apart do. Never throws for a bad
 /// request: every failure is a Rejection.
 PlanOutcome plan_trajectory(const TrajectoryRequest& request, const TrajectoryServiceConfig& config);
 
