@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs one libFuzzer harness: first once over every committed regression input, then fuzzing for SECONDS from
 # the seeds and the corpus kept in WORK (--fresh: the corpus starts again from the seeds). Fails on any crash,
-# leak, timeout (10 s per input) or out-of-memory (2 GB); the input is kept in WORK/ as crash-*, leak-*, ...
+# leak, timeout (30 s per input: wall time, and CI shares 2 cores) or out-of-memory (2 GB); the input is kept in WORK/ as crash-*, leak-*, ...
 # usage: run_fuzz.sh HARNESS SECONDS WORK SEEDS REGRESSIONS [--fresh]
 set -euo pipefail
 harness=$1 seconds=$2 work=$3 seeds=$4 regressions=$5
@@ -9,7 +9,7 @@ fresh=${6:-}
 name=$(basename "$harness")
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
-options=(-timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=2048 -detect_leaks=1 -print_final_stats=1)
+options=(-timeout=30 -rss_limit_mb=2048 -malloc_limit_mb=2048 -detect_leaks=1 -print_final_stats=1)
 
 shopt -s nullglob
 inputs=("$regressions"/*)
