@@ -209,6 +209,18 @@ add_test(NAME fly_lockstep_identical_under_load
           ${CMAKE_CURRENT_SOURCE_DIR}/flight/short_lockstep.yaml 170 ${CMAKE_CURRENT_BINARY_DIR}
           ${MAVSTACK_SOURCE_DIR}/deploy/deployments/sim_multi_process.yaml
           ${MAVSTACK_SOURCE_DIR}/deploy/deployments/sim_multi_process.yaml --busy 3 --strict)
+# Hostile samples in a running lockstep flight (issue 21): a duplicate and a far-future IMU sample written
+# mid-flight are counted by the estimator and the rate loop, nothing else is rejected, and the flight holds
+# the paper's bounds (before, the far-future sample blinded the estimator for good).
+add_executable(sample_injector flight/sample_injector.cpp)
+target_link_libraries(sample_injector PRIVATE mavstack::dds mavstack::idl)
+target_include_directories(sample_injector PRIVATE support)
+add_test(NAME fly_injected_samples
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/flight/check_injected.py ${mav} $<TARGET_FILE:sample_injector>
+          ${CMAKE_CURRENT_SOURCE_DIR}/flight/injected_lockstep.yaml 173 ${CMAKE_CURRENT_BINARY_DIR}/injected_samples
+          takeoff=0.05:0.1 diagonal=0.05:0.1:0.03 land=0.05:0.1)
+set_tests_properties(fly_injected_samples PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+
 # Flights complete with 0 to 3 retries, and are the same flight.
 add_test(NAME fly_lockstep_retries
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/flight/check_lockstep_retries.py ${mav}

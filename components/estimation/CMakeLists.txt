@@ -3,7 +3,7 @@
 add_library(mavstack_estimation src/ekf.cpp src/ekf_config.cpp)
 add_library(mavstack::estimation ALIAS mavstack_estimation)
 target_include_directories(mavstack_estimation PUBLIC include)
-target_link_libraries(mavstack_estimation PUBLIC Eigen3::Eigen PRIVATE mavstack::config)
+target_link_libraries(mavstack_estimation PUBLIC Eigen3::Eigen mavstack::common PRIVATE mavstack::config)
 
 if(MAVSTACK_BUILD_TESTS)
   add_executable(estimation_test

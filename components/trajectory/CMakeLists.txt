@@ -53,7 +53,7 @@ endif()
 add_library(mavstack_trajectory_service_conversions node/trajectory_service_conversions.cpp)
 target_include_directories(mavstack_trajectory_service_conversions PUBLIC node)
 target_link_libraries(mavstack_trajectory_service_conversions
-  PUBLIC mavstack::trajectory mavstack::idl PRIVATE mavstack::common)
+  PUBLIC mavstack::trajectory mavstack::idl mavstack::common)
 add_library(mavstack_trajectory_service_node node/trajectory_service_node.cpp)
 add_library(mavstack::trajectory_service_node ALIAS mavstack_trajectory_service_node)
 target_include_directories(mavstack_trajectory_service_node PUBLIC node)

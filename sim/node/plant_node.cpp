@@ -13,6 +13,7 @@
 #include "mavstack/common/clock.hpp"
 #include "mavstack/common/latency_stats.hpp"
 #include "mavstack/common/log.hpp"
+#include "mavstack/common/sample_gate.hpp"
 #include "mavstack/config/config_node.hpp"
 #include "mavstack/dds/endpoint.hpp"
 #include "mavstack/runtime/lockstep.hpp"
@@ -106,6 +107,10 @@ class PlantNode : public runtime::Component {
       h.counters.push_back({"loop_latency_p99_ns", loop_latency_.percentile_ns(0.99)});
       h.counters.push_back({"loop_latency_max_ns", loop_latency_.max_ns()});
     }
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      append_gate_counters("rotor_command", command_gate_.counters(), &h.counters);
+    }
     if (timeouts_.load() > 0) {
       h.level = 1;
       h.message = std::to_string(timeouts_.load()) + " lockstep timeouts";
@@ -123,6 +128,15 @@ class PlantNode : public runtime::Component {
     }
     {
       std::lock_guard<std::mutex> lock(mutex_);
+      const std::uint64_t stamp = m.header().stamp_ns();
+      const bool sane = c->speed_rad_s.allFinite();
+      // A command answers an IMU sample this plant sent: one stamped later than the newest is from the future
+      // (and in lockstep it would answer every step to come).
+      const SampleVerdict v = imu_sent_stamp_ns_ != UINT64_MAX && stamp > imu_sent_stamp_ns_
+                                  ? command_gate_.reject(SampleVerdict::kFuture)
+                                  : command_gate_.check(stamp, m.header().seq(), sane,
+                                                        clock_.mode == runtime::ClockMode::kLockstep);
+      if (!accepted(v) && v != SampleVerdict::kRepeat) return;  // the last accepted command stays
       // The closed loop's latency: the IMU sample leaving the plant to the command computed from it
       // arriving here, both on the DDS clock (the command's reception time; its publish time in-process).
       if (m.header().sample_stamp_ns() == imu_sent_stamp_ns_ && !imu_answered_) {
@@ -281,6 +295,7 @@ class PlantNode : public runtime::Component {
   mutable std::mutex mutex_;
   std::condition_variable cv_;
   RotorCommand command_;               // guarded by mutex_
+  SampleGate command_gate_;            // guarded by mutex_
   std::uint64_t command_stamp_ns_{0};  // guarded by mutex_
   bool have_command_{false};           // guarded by mutex_
   std::uint64_t imu_sent_stamp_ns_{UINT64_MAX}, imu_sent_ns_{0};  // guarded by mutex_: the newest IMU sample

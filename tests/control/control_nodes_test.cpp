@@ -4,8 +4,11 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <mutex>
+#include <optional>
+#include <string>
 #include <thread>
 
 #include "mavstack/allocation/allocation_setup.hpp"
@@ -299,6 +302,7 @@ TEST(ControlNodes, RateControllerCommandTriggerWaitsForStepZerosSampleAndRepeats
   imu.header().stamp_ns(0);
   imu.gyro_B({0.25, 0.0, 0.0});
   rig.imu_writer.publish(imu);
+  imu.lockstep_attempt(1);  // re-sends, as the plant marks them
   for (int resend = 0; resend < 50 && !rig.outputs.wait_for(1, 0.2); ++resend) rig.imu_writer.write(imu);
   ASSERT_TRUE(rig.outputs.wait_for(1, kTimeoutS));
   const msg::AngularAccelThrust first = rig.outputs.items()[0];
@@ -373,6 +377,125 @@ TEST(ControlNodes, AllocatorAllocatesAndAppliesRuntimeRotorFailure) {
   EXPECT_EQ(after.attainable_axes() & 4u, 0u) << "yaw reported attainable with a rotor lost";
   EXPECT_EQ(after.attainable_axes() & 11u, 11u) << "roll, pitch and thrust stay attainable";
   for (int i = 1; i < 6; ++i) EXPECT_GE(after.speed_rad_s()[static_cast<std::size_t>(i)], 100.0 - 1e-9);
+}
+
+std::uint64_t counter(const runtime::ProcessResult& result, const std::string& name) {
+  for (const auto& c : result.components) {
+    for (const auto& [key, value] : c.health.counters) {
+      if (key == name) return value;
+    }
+  }
+  ADD_FAILURE() << "no counter " << name;
+  return 0;
+}
+
+// allocator (issue 21): a NaN u_i is never flown; its step is still answered (lockstep waits for it),
+// with the rotor speeds of the last accepted u_i, and counted. A sample stamped an hour ahead gets no
+// answer (it would answer every step to come) and is counted too.
+TEST(ControlNodes, AllocatorAnswersANanRequestWithTheLastAcceptedOne) {
+  constexpr int kDomain = 88;
+  const std::string vehicle = paths::data_file("vehicles/firefly.yaml");
+  HostedProcess node("process: {name: al, domain_id: 88}\n"
+                     "components: [{name: al, type: allocator, config: {vehicle: " + vehicle + "}}]\n");
+  dds::Participant p = participant_on(kDomain);
+  Inbox<msg::RotorCommand> outputs;
+  dds::Reader<msg::RotorCommand> reader(p, "rotor_command",
+                                        [&](const msg::RotorCommand& o, const dds::SampleInfo&) { outputs.put(o); });
+  dds::Writer<msg::AngularAccelThrust> writer(p, "angular_accel_thrust");
+  ASSERT_TRUE(writer.wait_for_matched(1, kTimeoutS));
+  ASSERT_TRUE(reader.wait_for_matched(1, kTimeoutS));
+  msg::AngularAccelThrust m;
+  m.w_dot_cmd_B({0.5, -0.3, 0.1});
+  m.thrust_m_s2(9.81);
+  // Best effort: new stamps until one is answered.
+  const auto answered = [&](std::uint64_t first_stamp) -> std::optional<msg::RotorCommand> {
+    for (std::uint64_t k = 0; k < 200; ++k) {
+      m.header().stamp_ns(first_stamp + k * 1'000'000ull);
+      const std::size_t before = outputs.items().size();
+      writer.publish(m);
+      if (outputs.wait_for(before + 1, 0.05)) return outputs.items().back();
+    }
+    return std::nullopt;
+  };
+  const std::optional<msg::RotorCommand> good = answered(1'000'000'000ull);
+  ASSERT_TRUE(good);
+  m.thrust_m_s2(std::nan(""));
+  const std::optional<msg::RotorCommand> nan = answered(2'000'000'000ull);
+  ASSERT_TRUE(nan) << "a NaN request's step got no answer";
+  EXPECT_GT(nan->header().stamp_ns(), good->header().stamp_ns());
+  EXPECT_EQ(nan->speed_rad_s(), good->speed_rad_s());
+  m.thrust_m_s2(9.81);
+  m.header().stamp_ns(nan->header().stamp_ns() + 3'600'000'000'000ull);
+  const std::size_t before = outputs.items().size();
+  writer.publish(m);
+  EXPECT_FALSE(outputs.wait_for(before + 1, 0.5)) << "a request from the far future was answered";
+  const runtime::ProcessResult& result = node.stop();
+  EXPECT_GE(counter(result, "angular_accel_thrust_non_finite"), 1u);
+  EXPECT_LE(counter(result, "angular_accel_thrust_future"), 1u);
+  EXPECT_EQ(counter(result, "angular_accel_thrust_duplicate"), 0u);
+}
+
+// position_controller (issue 21): a state stamped an hour ahead is not answered (nor flown) and the states
+// after it are; a trajectory starting an hour after the latest state would never begin and is ignored.
+TEST(ControlNodes, PositionControllerRejectsFarFutureStateAndTrajectory) {
+  constexpr int kDomain = 89;
+  constexpr std::uint64_t kHour = 3'600'000'000'000ull;
+  HostedProcess node("process: {name: pcf, domain_id: 89, clock: realtime, status_period_s: 0.05}\n"
+                     "components: [{name: pc, type: position_controller}]\n");
+  dds::Participant p = participant_on(kDomain);
+  std::atomic<std::uint64_t> trajectory_future{0}, state_future{0};
+  dds::Reader<msg::ComponentStatus> status(p, "status", [&](const msg::ComponentStatus& s, const dds::SampleInfo&) {
+    for (const auto& c : s.counters()) {
+      if (c.name() == "trajectory_future") trajectory_future = c.value();
+      if (c.name() == "vehicle_state_future") state_future = c.value();
+    }
+  });
+  Inbox<msg::RateThrustCommand> commands;
+  dds::Reader<msg::RateThrustCommand> reader(p, "rate_thrust_command",
+                                             [&](const msg::RateThrustCommand& c, const dds::SampleInfo&) { commands.put(c); });
+  dds::Writer<msg::Trajectory> traj_writer(p, "trajectory");
+  dds::Writer<msg::VehicleState> state_writer(p, "vehicle_state");
+  ASSERT_TRUE(state_writer.wait_for_matched(1, kTimeoutS));
+  ASSERT_TRUE(reader.wait_for_matched(1, kTimeoutS));
+  ASSERT_TRUE(traj_writer.wait_for_matched(1, kTimeoutS));
+  std::uint64_t stamp = 1'000'000'000ull;
+  const auto answered = [&](std::uint64_t t) {
+    for (const auto& c : commands.items()) {
+      if (c.header().stamp_ns() == t) return true;
+    }
+    return false;
+  };
+  // Best effort: states until one is answered.
+  for (int i = 0; i < 500 && commands.items().empty(); ++i, stamp += 1'000'000ull) {
+    msg::VehicleState s = state_at(stamp);
+    state_writer.publish(s);
+    commands.wait_for(1, 0.01);
+  }
+  ASSERT_FALSE(commands.items().empty());
+  const std::uint64_t future_stamp = stamp + kHour;
+  msg::VehicleState future = state_at(future_stamp);
+  for (int i = 0; i < 50 && state_future.load() == 0; ++i) {  // best effort, keep-last 1: until it was seen
+    state_writer.publish(future);
+    test::wait_until([&] { return state_future.load() > 0; }, 0.2);
+  }
+  bool later_answered = false;
+  for (int i = 0; i < 500 && !later_answered; ++i) {
+    stamp += 1'000'000ull;
+    msg::VehicleState s = state_at(stamp);
+    state_writer.publish(s);
+    commands.wait_for(commands.items().size() + 1, 0.01);
+    later_answered = answered(stamp);
+  }
+  EXPECT_TRUE(later_answered) << "the states after a far-future one were not answered";
+  msg::Trajectory tm = trajectory::to_msg(straight_line(stamp + kHour), stamp);
+  traj_writer.publish(tm);
+  EXPECT_TRUE(test::wait_until([&] { return trajectory_future.load() >= 1; }, kTimeoutS));
+  const runtime::ProcessResult& result = node.stop();
+  EXPECT_FALSE(answered(future_stamp));
+  EXPECT_GE(counter(result, "vehicle_state_future"), 1u);
+  EXPECT_EQ(counter(result, "vehicle_state_timelines"), 0u) << "the far-future stamp was adopted";
+  EXPECT_EQ(counter(result, "trajectory_future"), 1u);
+  EXPECT_EQ(counter(result, "trajectories"), 0u);
 }
 }  // namespace
 }  // namespace mavstack

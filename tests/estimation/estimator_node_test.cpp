@@ -134,8 +134,10 @@ TEST(EstimatorNode, AnswersAResentImuSampleWithTheSameState) {
   for (int k = 1; k <= 1500; ++k) {
     t = static_cast<std::uint64_t>(k) * 1'000'000ull;
     s.header().stamp_ns(t);
+    s.lockstep_attempt(0);
     imu.publish(s);
     bool answered = !answers(t, 1).empty();
+    s.lockstep_attempt(1);  // a re-send, as the plant marks it
     for (int resend = 0; resend < 50 && !answered; ++resend) {
       imu.write(s);
       answered = !answers(t, 1).empty();
@@ -150,15 +152,18 @@ TEST(EstimatorNode, AnswersAResentImuSampleWithTheSameState) {
   // Step k's state, then a pose stamped k 5 cm off (fused at once), then step k asked again.
   t += 1'000'000ull;
   s.header().stamp_ns(t);
+  s.lockstep_attempt(0);
   imu.publish(s);
   ASSERT_EQ(answers(t, 1).size(), 1u);
   send_pose(t, 1.05);
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  s.lockstep_attempt(1);
   imu.write(s);
   const std::vector<msg::VehicleState> both = answers(t, 2);
   ASSERT_EQ(both.size(), 2u) << "no answer to the re-sent sample";
   // The next step carries the pose: the filter did take it in.
   s.header().stamp_ns(t + 1'000'000ull);
+  s.lockstep_attempt(0);
   imu.publish(s);
   const std::vector<msg::VehicleState> next = answers(t + 1'000'000ull, 1);
   ASSERT_EQ(next.size(), 1u);

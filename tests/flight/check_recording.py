@@ -9,7 +9,9 @@ report from the recording alone (`mav report --json`) and asserts on it:
     lockstep runs at ~10x real time; none has been seen lost since that gate, docs/BENCHMARKS.md, Recorder);
   - no sequence gaps on the reliable topics (requests, replies, trajectories, phases, status), and none
     of their samples missing before the first recorded one;
-  - the estimator's error inside its 3-sigma bound on each axis at least 99 % of the time.
+  - the estimator's error inside its 3-sigma bound on each axis at least 99 % of the time;
+  - every component's last status counts no rejected or dropped input (issue 21: a nominal flight,
+    lockstep re-sends included, rejects nothing), and every component that checks its inputs has one.
 
 check_recording.py MAV SCENARIO DOMAIN OUT_DIR [--deploy FILE] PHASE=BOUNDS ..."""
 import json
@@ -90,6 +92,12 @@ def main():
     est = report["estimator"]
     check(est["samples"] > 1000 and min(est["within_3sigma"]) >= 0.99,
           f"estimator error inside 3 sigma: {[round(v, 4) for v in est['within_3sigma']]} of {est['samples']} (>= 0.99)")
+    components = {c["component"]: c for c in report["components"]}
+    for name in ("plant", "estimator", "position_controller", "rate_controller", "allocator", "trajectory_service"):
+        c = components.get(name)
+        checked = c is not None and any(k.endswith("_future") for k in c["counters"])
+        check(checked and not c["rejections"],
+              f"{name}: input checks in its status {checked}, rejected or dropped: {c['rejections'] if c else '-'}")
     return checks.finish()
 
 

@@ -10,6 +10,7 @@ ImuInput to_core(const msg::ImuSample& imu) {
   in.stamp_ns = imu.header().stamp_ns();
   in.w_B = to_eigen(imu.gyro_B());
   in.f_B = to_eigen(imu.accel_B());
+  in.seq = imu.header().seq();
   return in;
 }
 

@@ -44,19 +44,27 @@ class EstimationNode : public runtime::Component {
         }),
         pose_reader_(ctx.participant, "pose", [this](const msg::PoseMeasurement& p, const dds::SampleInfo&) {
           std::lock_guard<std::mutex> lock(mutex_);
-          if (held_poses_.size() == kMaxHeldPoses) held_poses_.erase(held_poses_.begin());
+          if (held_poses_.size() == kMaxHeldPoses) {
+            held_poses_.erase(held_poses_.begin());
+            ++poses_dropped_;
+          }
           held_poses_.push_back(to_core(p));
           fuse_held_poses();
         }, pose_input(ordered_)),
         imu_reader_(ctx.participant, "imu", [this](const msg::ImuSample& imu, const dds::SampleInfo&) {
           const ImuInput input = to_core(imu);
-          // The plant asks for a step again when its answer is late: the state first published for it, not
-          // one that has since taken in a pose, so a re-sent step changes nothing. imu callbacks never run
+          // The plant asks for a step again when its answer is late (lockstep_attempt > 0): the state first
+          // published for it, not one that has since taken in a pose, so a re-sent step changes nothing. A
+          // copy nobody asked for is the filter's to reject (a duplicate). imu callbacks never run
           // concurrently: only this one touches state_ and state_answers_ (written outside the lock).
-          if (state_answers_.repeat(input.stamp_ns)) return;
+          if (imu.lockstep_attempt() > 0 && state_answers_.repeat(input.stamp_ns)) return;
           {
             std::lock_guard<std::mutex> lock(mutex_);
-            state_ = to_msg(core_.add_imu(input), imu.header());
+            const StateEstimate& estimate = core_.add_imu(input);
+            // Rejected (duplicate, reordered, far future, non-finite): nothing new to publish, and no answer
+            // to a step the plant did not ask for.
+            if (!accepted(core_.last_imu_verdict())) return;
+            state_ = to_msg(estimate, imu.header());
           }
           state_answers_.answer(input.stamp_ns, state_);
           decimated_writer_.offer(state_);  // after the loop's own state: not in its latency
@@ -73,7 +81,9 @@ class EstimationNode : public runtime::Component {
                   {"poses_fused", s.poses_fused},       {"poses_delayed", s.poses_delayed},
                   {"poses_outliers", s.poses_outliers}, {"poses_too_old", s.poses_too_old},
                   {"poses_future", s.poses_future},     {"poses_invalid", s.poses_invalid},
-                  {"reinitializations", s.reinitializations}, {"resets", s.resets}};
+                  {"reinitializations", s.reinitializations}, {"resets", s.resets},
+                  {"poses_dropped", poses_dropped_}};
+    append_gate_counters("imu", s.imu_gate, &h.counters);
     const EstimatorMode mode = core_.estimate().mode;
     if (mode != EstimatorMode::kOk) {
       h.level = 1;
@@ -119,6 +129,7 @@ class EstimationNode : public runtime::Component {
   mutable std::mutex mutex_;  // guards core_ and held_poses_
   PoseImuEkf core_;
   std::vector<PoseInput> held_poses_;  // in arrival order (= stamp order from one source)
+  std::uint64_t poses_dropped_{0};     // held poses displaced by newer ones (no IMU for kMaxHeldPoses poses)
   std::optional<std::uint64_t> published_imu_stamp_ns_;  // of the newest state published
   msg::VehicleState state_;                               // imu thread only: the state being answered
   dds::Writer<msg::VehicleState> state_writer_;

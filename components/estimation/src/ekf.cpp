@@ -95,6 +95,7 @@ class PoseImuEkf::Impl {
   virtual Eigen::Matrix<double, kCoreDim, kCoreDim> core_covariance() const = 0;
   virtual Eigen::Matrix<double, 7, 1> calibration_variance() const = 0;
   virtual int error_dim() const = 0;
+  virtual SampleVerdict last_imu_verdict() const = 0;
 
   StateEstimate estimate_;
   EkfStatistics stats_;
@@ -142,18 +143,32 @@ class Filter final : public PoseImuEkf::Impl {
   }
 
   int error_dim() const override { return N; }
+  SampleVerdict last_imu_verdict() const override { return last_verdict_; }
 
   void reset() override {
     ++stats_.resets;
+    const std::uint64_t stamp = count_ > 0 ? latest().imu.stamp_ns : 0;
     start_over();
+    // The history goes too: a sample from the far future kept here would make every later one "backwards".
+    clear_history();
     estimate_ = StateEstimate{};
-    if (count_ > 0) estimate_.stamp_ns = latest().imu.stamp_ns;
+    estimate_.stamp_ns = stamp;
     reset_pending_ = true;
   }
 
   const StateEstimate& add_imu(const ImuInput& imu) override {
-    if (!finite(imu) || (count_ > 0 && imu.stamp_ns <= latest().imu.stamp_ns)) {
-      ++stats_.imu_rejected;  // duplicate, backwards or corrupt: the previous estimate stands
+    last_verdict_ = imu_gate_.check(imu.stamp_ns, imu.seq, finite(imu));
+    if (last_verdict_ == SampleVerdict::kNewTimeline) {
+      ++stats_.timeline_restarts;  // the plant's clock restarted: nothing buffered belongs to the new one
+      start_over();
+      clear_history();
+      reset_pending_ = true;
+    } else if (mavstack::accepted(last_verdict_) && count_ > 0 && imu.stamp_ns <= latest().imu.stamp_ns) {
+      last_verdict_ = imu_gate_.reject(SampleVerdict::kReordered);  // the gate's invariant, kept explicit
+    }
+    stats_.imu_gate = imu_gate_.counters();
+    if (!mavstack::accepted(last_verdict_)) {
+      stats_.imu_rejected = stats_.imu_gate.rejected();  // the previous estimate stands
       return estimate_;
     }
     ++stats_.imu_samples;
@@ -518,6 +533,12 @@ class Filter final : public PoseImuEkf::Impl {
     }
   }
 
+  void clear_history() {
+    start_ = 0;
+    count_ = 0;
+    imu_gate_.reset();
+  }
+
   // ---- initialization from the first poses (Sec. II-A); stationary gyro bias ----
   void start_over() {
     initialized_ = false;
@@ -696,6 +717,8 @@ class Filter final : public PoseImuEkf::Impl {
   Matrix6d R_default_;
   Quaterniond q_BS0_;
 
+  SampleGate imu_gate_;
+  SampleVerdict last_verdict_{SampleVerdict::kAccepted};
   std::vector<Entry> ring_;  // sized once in the constructor
   std::size_t start_{0}, count_{0};
   std::array<StoredPose, kPoseCapacity> poses_{};
@@ -758,6 +781,7 @@ void PoseImuEkf::reset() { impl_->reset(); }
 const StateEstimate& PoseImuEkf::estimate() const { return impl_->estimate_; }
 const EkfStatistics& PoseImuEkf::statistics() const { return impl_->stats_; }
 int PoseImuEkf::error_dim() const { return impl_->error_dim(); }
+SampleVerdict PoseImuEkf::last_imu_verdict() const { return impl_->last_imu_verdict(); }
 Eigen::Matrix<double, kCoreDim, kCoreDim> PoseImuEkf::core_covariance() const {
   return impl_->core_covariance();
 }

@@ -169,6 +169,8 @@ struct RunOptions {
   std::uint64_t nees_start_ns{2000 * kMs};
   // Poses of a step pass through here before the EKF: edit the list (drop, reorder, corrupt).
   std::function<void(std::vector<PoseInput>*)> pose_hook;
+  // Called before every IMU sample goes to the EKF (tests feed it hostile samples of their own).
+  std::function<void(PoseImuEkf*, const ImuInput&)> imu_hook;
   // Called after every step with the EKF (tests inspect it mid-run).
   std::function<void(const PoseImuEkf&, const sim::GroundTruth&)> step_hook;
 };
@@ -193,6 +195,7 @@ inline Flight fly(const RunOptions& o) {
     for (std::size_t i = 0; i < out.imu.size(); ++i) {
       Sample s;
       s.truth = out.ground_truth.at(i);
+      if (o.imu_hook) o.imu_hook(&ekf, to_input(out.imu[i]));
       s.estimate = ekf.add_imu(to_input(out.imu[i]));
       if (s.estimate.mode != EstimatorMode::kInitializing && s.truth.stamp_ns >= o.nees_start_ns &&
           (s.truth.stamp_ns - o.nees_start_ns) % o.nees_period_ns == 0) {

@@ -313,6 +313,68 @@ TEST(Ekf, ResetReinitializesFromPoses) {
   EXPECT_EQ(ekf.statistics().resets, 1u);
 }
 
+// Issue 21: one IMU sample stamped an hour ahead used to be taken, and every later sample was then
+// "backwards": the filter went blind for good. Now it is rejected and counted, and the filter keeps
+// estimating: every later estimate is at its sample's stamp and within 5 pose sigmas of the truth.
+TEST(Ekf, FarFutureImuSampleIsRejectedAndTheFilterKeepsEstimating) {
+  constexpr std::uint64_t kInjectAt = 2000 * kMs;
+  constexpr std::uint64_t kHour = 3'600'000 * kMs;
+  RunOptions o;
+  o.duration_s = 4.0;
+  o.imu_hook = [&](PoseImuEkf* ekf, const ImuInput& next) {
+    if (next.stamp_ns != kInjectAt) return;
+    ImuInput future = next;
+    future.stamp_ns += kHour;
+    ekf->add_imu(future);
+    EXPECT_EQ(ekf->last_imu_verdict(), SampleVerdict::kFuture);
+  };
+  const Flight run = fly(o);
+  EXPECT_EQ(run.stats.imu_gate.future, 1u);
+  EXPECT_EQ(run.stats.imu_rejected, 1u);
+  double worst = 0.0;
+  for (const Sample& s : run.samples) {
+    if (s.truth.stamp_ns < kInjectAt) continue;
+    ASSERT_EQ(s.estimate.stamp_ns, s.truth.stamp_ns) << "the filter stopped at " << s.estimate.stamp_ns;
+    ASSERT_EQ(s.estimate.mode, EstimatorMode::kOk) << "at " << s.truth.stamp_ns;
+    worst = std::max(worst, (s.estimate.p_W - s.truth.p_W).norm());
+  }
+  EXPECT_LT(worst, 5.0 * kPositionSigma);
+}
+
+// A reset always recovers: after a run of samples on a timeline an hour ahead (accepted: it is the only
+// one there is), reset() and samples from 0 initialize the filter again; before, the kept history made
+// every one of them "backwards".
+TEST(Ekf, ResetRecoversFromAnyEarlierTimeline) {
+  constexpr std::uint64_t kHour = 3'600'000 * kMs;
+  PoseImuEkf ekf{EkfConfig{}};
+  for (int ms = 0; ms < 100; ++ms) ekf.add_imu(rest_imu(kHour + static_cast<std::uint64_t>(ms) * kMs));
+  ekf.reset();
+  feed_rest(&ekf, 0, 1000);
+  EXPECT_EQ(ekf.statistics().imu_rejected, 0u);
+  EXPECT_EQ(ekf.estimate().stamp_ns, 999 * kMs);
+  EXPECT_EQ(ekf.estimate().mode, EstimatorMode::kOk);
+  EXPECT_LT(ekf.estimate().p_W.norm(), 0.02);
+}
+
+// The plant restarted (stamps from 0 again): after the gate's timeline_samples agreeing samples the
+// filter starts over on the new timeline, flags the output as reset and initializes from the poses.
+TEST(Ekf, NewImuTimelineStartsTheFilterOver) {
+  PoseImuEkf ekf{EkfConfig{}};
+  feed_rest(&ekf, 5000, 6000);
+  ASSERT_EQ(ekf.estimate().mode, EstimatorMode::kOk);
+  const int votes = SampleGateConfig{}.timeline_samples;
+  for (int ms = 0; ms < votes - 1; ++ms) ekf.add_imu(rest_imu(static_cast<std::uint64_t>(ms) * kMs));
+  EXPECT_EQ(ekf.estimate().stamp_ns, 5999 * kMs) << "adopted before the votes were in";
+  const StateEstimate& first = ekf.add_imu(rest_imu(static_cast<std::uint64_t>(votes - 1) * kMs));
+  EXPECT_EQ(ekf.last_imu_verdict(), SampleVerdict::kNewTimeline);
+  EXPECT_TRUE(first.reset);
+  EXPECT_EQ(first.mode, EstimatorMode::kInitializing);
+  feed_rest(&ekf, votes, 1000);
+  EXPECT_EQ(ekf.estimate().mode, EstimatorMode::kOk);
+  EXPECT_EQ(ekf.statistics().timeline_restarts, 1u);
+  EXPECT_EQ(ekf.statistics().imu_gate.reordered, static_cast<std::uint64_t>(votes - 1));
+}
+
 // A pose source that jumps for good (a re-referenced motion-capture frame) is first gated,
 // then after max_consecutive_rejections the filter re-initializes on it.
 TEST(Ekf, PersistentJumpLeadsToReinitialization) {

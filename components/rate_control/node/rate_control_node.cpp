@@ -7,6 +7,7 @@
 #include <mutex>
 #include <optional>
 
+#include "mavstack/common/sample_gate.hpp"
 #include "mavstack/config/config_node.hpp"
 #include "mavstack/dds/endpoint.hpp"
 #include "mavstack/rate_control/rate_controller.hpp"
@@ -41,6 +42,7 @@ class RateControlNode : public runtime::Component {
   RateControlNode(const runtime::ComponentContext& ctx, const RateControlNodeConfig& config)
       : trigger_(config.trigger.value_or(ctx.clock.mode == runtime::ClockMode::kLockstep ? RateTrigger::kCommand
                                                                                              : RateTrigger::kImu)),
+        lockstep_(ctx.clock.mode == runtime::ClockMode::kLockstep),
         core_(config.controller),
         watchdog_(config.controller),
         output_writer_(ctx.participant, "angular_accel_thrust"),
@@ -51,6 +53,11 @@ class RateControlNode : public runtime::Component {
         state_reader_(ctx.participant, "vehicle_state",
                       [this](const msg::VehicleState& s, const dds::SampleInfo&) {
                         std::lock_guard<std::mutex> lock(mutex_);
+                        // Only the bias and the attitude are used, but a state with any NaN is not trusted.
+                        const SampleVerdict v = state_gate_.check(
+                            s.header().stamp_ns(), s.header().seq(),
+                            all_finite(s.q_WB(), s.w_B(), s.gyro_bias_B(), s.p_W(), s.v_W()), lockstep_);
+                        if (!accepted(v) && v != SampleVerdict::kRepeat) return;  // the last accepted terms stand
                         terms_ = estimator_terms(s);
                         terms_stamp_ = s.header().stamp_ns();
                         if (trigger_ == RateTrigger::kCommand) answer_if_complete_locked();
@@ -60,6 +67,11 @@ class RateControlNode : public runtime::Component {
   runtime::ComponentHealth health() const override {
     runtime::ComponentHealth h;
     h.counters = {{"updates", updates_.load()}, {"fallbacks", fallbacks_.load()}};
+    std::lock_guard<std::mutex> lock(mutex_);
+    append_gate_counters("imu", imu_gate_.counters(), &h.counters);
+    h.counters.emplace_back("imu_dropped", imu_dropped_);
+    append_gate_counters("vehicle_state", state_gate_.counters(), &h.counters);
+    append_gate_counters("rate_thrust_command", command_gate_.counters(), &h.counters);
     if (fallbacks_.load() > 0) {
       h.level = 1;
       h.message = "fallback (stale or missing rate command) used";
@@ -70,6 +82,9 @@ class RateControlNode : public runtime::Component {
  private:
   void on_command(const msg::RateThrustCommand& c) {
     std::lock_guard<std::mutex> lock(mutex_);
+    const SampleVerdict v = command_gate_.check(c.header().stamp_ns(), c.header().seq(),
+                                                all_finite(c.w_cmd_B(), c.thrust_m_s2()), lockstep_);
+    if (!accepted(v) && v != SampleVerdict::kRepeat) return;  // the last accepted command stands (watchdog)
     command_ = to_core(c);
     if (trigger_ == RateTrigger::kCommand) answer_if_complete_locked();
   }
@@ -77,12 +92,20 @@ class RateControlNode : public runtime::Component {
   void on_imu(const msg::ImuSample& imu) {
     std::lock_guard<std::mutex> lock(mutex_);
     const std::uint64_t stamp = imu.header().stamp_ns();
+    const bool resent = imu.lockstep_attempt() > 0;
     // Answered, and asked again: the answer was lost (best effort) or is late; the same answer again.
-    if (answers_.repeat(stamp)) return;
+    if (resent && answers_.repeat(stamp)) return;
+    const SampleVerdict v =
+        imu_gate_.check(stamp, imu.header().seq(), all_finite(imu.gyro_B(), imu.accel_B()), resent);
+    if (!accepted(v) && v != SampleVerdict::kRepeat) return;  // not flown; the next sample is
+    if (v == SampleVerdict::kNewTimeline) start_over_locked();
     if (trigger_ == RateTrigger::kImu) return compute_locked(imu);
     // A re-send of a step whose first send was lost is that step's sample too.
     if (next_imu_ == 0 || recent_imu_[(next_imu_ - 1) % recent_imu_.size()].header().stamp_ns() != stamp) {
-      recent_imu_[next_imu_++ % recent_imu_.size()] = imu;
+      msg::ImuSample& slot = recent_imu_[next_imu_ % recent_imu_.size()];
+      if (next_imu_ >= recent_imu_.size() && !answers_.answered(slot.header().stamp_ns())) ++imu_dropped_;
+      slot = imu;
+      ++next_imu_;
     }
     // A silent outer loop or estimator is answered with what there is when the plant says so (lockstep.hpp),
     // never earlier, which would race the command or the state of this very step.
@@ -108,6 +131,16 @@ class RateControlNode : public runtime::Component {
 
   bool answered_locked(std::uint64_t stamp) const { return answers_.answered(stamp); }
 
+  // The IMU clock restarted (a new timeline): nothing kept belongs to it. The command and the state gates
+  // follow on their own samples.
+  void start_over_locked() {
+    next_imu_ = 0;
+    answers_.reset();
+    command_ = StampedRateCommand{};
+    terms_ = EstimatorTerms{};
+    terms_stamp_.reset();
+  }
+
   void compute_locked(const msg::ImuSample& imu) {
     const std::uint64_t stamp = imu.header().stamp_ns();
     const CommandSelection selected =
@@ -121,14 +154,17 @@ class RateControlNode : public runtime::Component {
   }
 
   RateTrigger trigger_;
+  bool lockstep_;  // the protocol re-sends samples: the last one again is no duplicate
   RateController core_;
   CommandWatchdog watchdog_;
-  std::mutex mutex_;  // guards everything below and the core calls
+  mutable std::mutex mutex_;  // guards everything below and the core calls
   StampedRateCommand command_;
   EstimatorTerms terms_;
   std::optional<std::uint64_t> terms_stamp_;  // stamp of the state terms_ came from
   std::array<msg::ImuSample, 16> recent_imu_{};  // command trigger: the samples awaiting their answer
   std::size_t next_imu_{0};
+  std::uint64_t imu_dropped_{0};  // overwritten in recent_imu_ before being answered
+  SampleGate imu_gate_, state_gate_, command_gate_;
   std::atomic<std::uint64_t> updates_{0}, fallbacks_{0};
   dds::Writer<msg::AngularAccelThrust> output_writer_;
   runtime::StepResponder<msg::AngularAccelThrust> answers_;  // guarded by mutex_

@@ -80,6 +80,17 @@ Recording load_recording(const std::string& path) {
     if (const auto* s = decoder->as<msg::ComponentStatus>()) {
       writer = s->component_name().to_string();
       sequence_writer = s->process_name().to_string() + ":" + std::to_string(s->pid());
+      auto f = std::find_if(rec.final_status.begin(), rec.final_status.end(),
+                            [&](const ComponentStatusSample& c) { return c.component == writer; });
+      if (f == rec.final_status.end()) f = rec.final_status.insert(rec.final_status.end(), ComponentStatusSample{});
+      // The newest in file order; a status from a restarted process replaces the old one's.
+      f->component = writer;
+      f->process = s->process_name().to_string();
+      f->stamp_ns = h.stamp_ns();
+      f->level = static_cast<int>(s->level());
+      f->message = s->message().to_string();
+      f->counters.clear();
+      for (const msg::StatusCounter& c : s->counters()) f->counters.emplace_back(c.name().to_string(), c.value());
     }
     const auto key = std::make_tuple(m.topic, writer, sequence_writer);
     auto it = stream_index.find(key);

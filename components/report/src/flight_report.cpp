@@ -7,6 +7,7 @@
 #include <unordered_map>
 
 #include "mavstack/common/latency_stats.hpp"
+#include "mavstack/common/sample_gate.hpp"
 
 namespace mavstack::report {
 namespace {
@@ -202,6 +203,20 @@ FlightReport analyze(const Recording& rec, const NominalRates& nominal_hz) {
                            " ground truth samples recorded");
     }
   }
+
+  std::string rejecting;
+  for (const ComponentStatusSample& c : rec.final_status) {
+    ComponentReport out{c.component, c.process, c.level, c.message, c.counters, {}};
+    for (const auto& [name, value] : c.counters) {
+      if (value > 0 && is_rejection_counter(name)) out.rejections.emplace_back(name, value);
+    }
+    if (!out.rejections.empty()) {
+      rejecting += (rejecting.empty() ? "" : "; ") + c.component + ":";
+      for (const auto& [name, value] : out.rejections) rejecting += " " + name + " " + std::to_string(value);
+    }
+    r.components.push_back(std::move(out));
+  }
+  if (!rejecting.empty()) r.warnings.push_back("components rejected or dropped input: " + rejecting);
 
   // A status writer shared by several components (one per process): the components' rows keep count
   // and rate, one more row for the writer carries the sequence analysis.

@@ -1,5 +1,6 @@
 #include "mavstack/report/report_output.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -139,6 +140,29 @@ const std::vector<std::string> kPhaseHeader = {"phase", "start (s)", "end (s)", 
                                                "rms x", "rms y",     "rms z",   "est rms x", "est rms y", "est rms z"};
 const std::vector<std::string> kTopicHeader = {"topic",     "count",          "rate (Hz)", "nominal",     "wall (Hz)",
                                                "first seq", "missing before", "gaps",      "lost in gaps"};
+void counters_json(JsonWriter& w, const std::vector<std::pair<std::string, std::uint64_t>>& counters) {
+  w.begin_object();
+  for (const auto& [name, value] : counters) w.key(name).integer(value);
+  w.end_object();
+}
+
+void component_json(JsonWriter& w, const ComponentReport& c) {
+  w.begin_object().key("component").string(c.component).key("process").string(c.process);
+  w.key("level").integer(static_cast<std::uint64_t>(c.level)).key("message").string(c.message);
+  w.key("counters");
+  counters_json(w, c.counters);
+  w.key("rejections");
+  counters_json(w, c.rejections);
+  w.end_object();
+}
+
+// "imu_future 1, imu_duplicate 2", or "none".
+std::string rejection_list(const ComponentReport& c) {
+  std::string out;
+  for (const auto& [name, value] : c.rejections) out += (out.empty() ? "" : ", ") + name + " " + std::to_string(value);
+  return out.empty() ? "none" : out;
+}
+
 const std::vector<std::string> kLatencyHeader = {"hop", "count", "p50 (us)", "p99 (us)", "max (us)"};
 }  // namespace
 
@@ -163,6 +187,8 @@ std::string to_json(const FlightReport& r, const std::vector<std::string>& plots
     o.begin_object().key("rotor").integer(rotor.rotor).key("min_rad_s").number(rotor.min_rad_s, kNumber);
     o.key("max_rad_s").number(rotor.max_rad_s, kNumber).end_object();
   });
+  w.line_break("  ").key("components");
+  list(w, r.components, component_json);
   w.line_break("  ").key("plots").strings(plots);
   w.line_break("  ").key("warnings");
   list(w, r.warnings, [](JsonWriter& o, const std::string& warning) { o.string(warning); });
@@ -197,7 +223,20 @@ std::string to_html(const FlightReport& r, const std::vector<std::string>& plots
   o += "</table>\n<h2>Rotor speeds (rad/s)</h2>\n<table>\n" + row({"rotor", "min", "max"}, "th");
   for (const RotorReport& w : r.rotors)
     o += row({std::to_string(w.rotor), fixed(w.min_rad_s, 1), fixed(w.max_rad_s, 1)});
-  o += "</table>\n<h2>Plots</h2>\n";
+  o += "</table>\n<h2>Input checks (each component's last status; rejected or dropped input in red)</h2>\n";
+  for (const ComponentReport& c : r.components) {
+    o += "<h3>" + html_escape(c.component) + " (" + html_escape(c.process) + ")" +
+         (c.message.empty() ? std::string() : ": " + html_escape(c.message)) + "</h3>\n<table>\n" +
+         row({"counter", "value"}, "th");
+    for (const auto& [name, value] : c.counters) {
+      const bool flagged = std::any_of(c.rejections.begin(), c.rejections.end(),
+                                       [&](const auto& f) { return f.first == name; });
+      const std::string style = flagged ? " style=\"color:#c00;font-weight:bold\"" : "";
+      o += "<tr" + style + "><td>" + html_escape(name) + "</td><td>" + std::to_string(value) + "</td></tr>\n";
+    }
+    o += "</table>\n";
+  }
+  o += "<h2>Plots</h2>\n";
   for (const std::string& p : plots)
     o += "<p><img src=\"" + html_escape(p) + "\" alt=\"" + html_escape(p) + "\"></p>\n";
   return o + "</body></html>\n";
@@ -240,6 +279,16 @@ std::string to_text(const FlightReport& r) {
     std::snprintf(line, sizeof line, "%-44s %8llu %10.1f %10.1f %10.1f\n", l.hop.c_str(),
                   static_cast<unsigned long long>(l.count), l.p50_us, l.p99_us, l.max_us);
     o += line;
+  }
+  if (!r.components.empty()) {
+    std::snprintf(line, sizeof line, "\n%-24s %5s  %s\n", "component", "level", "rejected or dropped input (last status)");
+    o += line;
+    for (const ComponentReport& c : r.components) {
+      const std::string list = rejection_list(c);
+      std::snprintf(line, sizeof line, "%-24s %5d  %s%s\n", c.component.c_str(), c.level,
+                    c.rejections.empty() ? "" : "! ", list.c_str());
+      o += line;
+    }
   }
   if (!r.rotors.empty()) {
     o += "\nrotor speeds (rad/s):";

@@ -242,6 +242,48 @@ TEST(FlightReport, LostPhaseMessageIsAWarning) {
   EXPECT_NE(r.warnings[0].find("phase indices 1"), std::string::npos) << r.warnings[0];
 }
 
+// The input checks of each component reach the report: its last status's counters, with the nonzero
+// counters of rejected or dropped input listed (and warned about); earlier statuses do not count.
+TEST(FlightReport, FinalStatusCountersListRejections) {
+  SyntheticRecording rec(temp_path("status_counters.mcap"));
+  const auto status = [&](const char* component, std::uint64_t k,
+                          const std::vector<std::pair<std::string, std::uint64_t>>& counters) {
+    msg::ComponentStatus s;
+    s.header(header(k * 500 * kMs, k * 500 * kMs, k));
+    s.component_name(component);
+    s.process_name("stack");
+    s.pid(7);
+    for (const auto& [name, value] : counters) {
+      msg::StatusCounter c;
+      c.name(name);
+      c.value(value);
+      s.counters().push_back(c);
+    }
+    rec.write("mavstack/status", s);
+  };
+  status("estimator", 1, {{"imu_samples", 500}, {"imu_future", 0}, {"poses_dropped", 0}});
+  status("allocator", 1, {{"allocations", 500}, {"angular_accel_thrust_non_finite", 0}});
+  status("estimator", 2, {{"imu_samples", 1000}, {"imu_future", 1}, {"imu_restarts", 2}, {"poses_dropped", 3}});
+  const FlightReport r = analyze(rec.load(), kNominal);
+  ASSERT_EQ(r.components.size(), 2u);
+  const ComponentReport& estimator = r.components[0];
+  EXPECT_EQ(estimator.component, "estimator");
+  ASSERT_EQ(estimator.counters.size(), 4u);
+  EXPECT_EQ(estimator.counters[0], (std::pair<std::string, std::uint64_t>{"imu_samples", 1000}));
+  ASSERT_EQ(estimator.rejections.size(), 2u);  // imu_restarts counts writers, not rejections
+  EXPECT_EQ(estimator.rejections[0], (std::pair<std::string, std::uint64_t>{"imu_future", 1}));
+  EXPECT_EQ(estimator.rejections[1], (std::pair<std::string, std::uint64_t>{"poses_dropped", 3}));
+  EXPECT_TRUE(r.components[1].rejections.empty());
+  const bool warned = std::any_of(r.warnings.begin(), r.warnings.end(), [](const std::string& w) {
+    return w.find("estimator: imu_future 1 poses_dropped 3") != std::string::npos;
+  });
+  EXPECT_TRUE(warned);
+  const std::string text = to_text(r);
+  EXPECT_NE(text.find("! imu_future 1, poses_dropped 3"), std::string::npos) << text;
+  EXPECT_NE(to_json(r, {}).find("\"rejections\": {\"imu_future\": 1, \"poses_dropped\": 3}"), std::string::npos)
+      << to_json(r, {});
+}
+
 // Dropped sequence numbers: missing before the first (late start) apart from gaps in the middle; the
 // rate counts the messages over their stamp span, the wall rate over their receive times. Status rates
 // are per component, its sequence numbers per process (one writer).

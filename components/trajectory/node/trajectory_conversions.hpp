@@ -10,6 +10,9 @@
 namespace mavstack::trajectory {
 constexpr int kMaxMessageCoefficients = 13;  // coeff_* arrays in trajectory.idl: degree <= 12
 constexpr std::size_t kMaxMessageSegments = 256;
+// A trajectory may start up to this long after the vehicle's latest time (`mav fly` requests each phase
+// for its start, seconds ahead); one starting later is from the far future and would never begin.
+constexpr std::uint64_t kMaxStartLeadNs = 60'000'000'000ull;
 
 struct StampedTrajectory {
   PiecewisePolynomial polynomial;

@@ -98,4 +98,18 @@ msg::TrajectoryReply make_reply(const msg::TrajectoryRequest& request, bool acce
   reply.total_duration_s(accepted ? total_duration_s : 0.0);
   return reply;
 }
+bool ServiceClock::on_state(std::uint64_t stamp_ns, std::uint64_t seq, bool finite) {
+  return accepted(gate_.check(stamp_ns, seq, finite));
+}
+
+std::uint64_t ServiceClock::now(std::uint64_t request_stamp_ns) {
+  if (!gate_.has_timeline()) return request_stamp_ns;
+  const std::uint64_t state_ns = gate_.last_stamp_ns();
+  if (request_stamp_ns <= state_ns) return state_ns;
+  if (request_stamp_ns - state_ns > max_lead_ns_) {
+    ++requests_future_;
+    return state_ns;
+  }
+  return request_stamp_ns;
+}
 }  // namespace mavstack::trajectory

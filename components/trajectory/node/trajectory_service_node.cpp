@@ -33,13 +33,17 @@ class TrajectoryServiceNode : public runtime::Component {
     runtime::ComponentHealth h;
     h.counters = {{"requests", requests_.load()}, {"accepted", accepted_.load()}, {"rejected", rejected_.load()},
                   {"active_trajectory", active_id_.load()}};
+    std::lock_guard<std::mutex> lock(mutex_);
+    append_gate_counters("vehicle_state", clock_.state_counters(), &h.counters);
+    h.counters.emplace_back("trajectory_request_future", clock_.requests_future());
     return h;
   }
 
  private:
   void on_state(const msg::VehicleState& s) {
     std::lock_guard<std::mutex> lock(mutex_);
-    latest_stamp_ns_ = std::max(latest_stamp_ns_, s.header().stamp_ns());
+    // A state from the far future (or NaN) is not the vehicle's time or place: the last accepted one stays.
+    if (!clock_.on_state(s.header().stamp_ns(), s.header().seq(), all_finite(s.p_W(), s.q_WB()))) return;
     const Eigen::Quaterniond q = to_quaternion(s.q_WB());
     const Eigen::Vector3d x_B = q * Eigen::Vector3d::UnitX();
     current_ = CurrentReference{to_eigen(s.p_W()), std::atan2(x_B.y(), x_B.x())};
@@ -52,7 +56,7 @@ class TrajectoryServiceNode : public runtime::Component {
     {
       std::lock_guard<std::mutex> lock(mutex_);
       current = current_;
-      now = std::max(now, latest_stamp_ns_);
+      now = clock_.now(now);
     }
     auto request = to_core(message, current);
     if (auto* rejection = std::get_if<Rejection>(&request)) return reject(message, rejection->message(), now);
@@ -88,9 +92,9 @@ class TrajectoryServiceNode : public runtime::Component {
 
   std::string name_;
   TrajectoryServiceConfig config_;
-  std::mutex mutex_;
+  mutable std::mutex mutex_;
   std::optional<CurrentReference> current_;  // guarded by mutex_
-  std::uint64_t latest_stamp_ns_{0};         // guarded by mutex_
+  ServiceClock clock_{kMaxStartLeadNs};      // guarded by mutex_
   std::uint64_t next_id_{0};                 // request thread only
   std::atomic<std::uint64_t> requests_{0}, accepted_{0}, rejected_{0}, active_id_{0};
   dds::Writer<msg::Trajectory> trajectory_writer_;

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <memory>
 
+#include "mavstack/common/sample_gate.hpp"
 #include "mavstack/estimation/ekf_config.hpp"
 
 namespace mavstack::estimation {
@@ -25,6 +26,7 @@ struct ImuInput {
   std::uint64_t stamp_ns{0};
   Eigen::Vector3d w_B{Eigen::Vector3d::Zero()};  // gyro (rad/s), B
   Eigen::Vector3d f_B{Eigen::Vector3d::Zero()};  // specific force (m/s^2), B; +g on z_B at rest
+  std::uint64_t seq{0};  // the writer's header.seq (0: unnumbered, stamps are checked alone)
 };
 
 /// A pose of the sensor frame S (S = B unless calibration says otherwise), valid at stamp_ns.
@@ -76,7 +78,8 @@ enum class PoseResult : std::uint8_t {
 /// Counters since construction (reset() keeps them).
 struct EkfStatistics {
   std::uint64_t imu_samples{0};
-  std::uint64_t imu_rejected{0};  // duplicate, backwards or non-finite stamp/values
+  std::uint64_t imu_rejected{0};  // all of imu_gate.rejected(): duplicate, reordered, far future, non-finite
+  SampleGateCounters imu_gate;    // the IMU stream's checks (mavstack/common/sample_gate.hpp)
   std::uint64_t imu_gaps{0};      // steps longer than max_imu_gap_s (propagated anyway)
   std::uint64_t poses_fused{0};
   std::uint64_t poses_delayed{0};  // fused in the past with re-propagation
@@ -86,6 +89,7 @@ struct EkfStatistics {
   std::uint64_t poses_invalid{0};
   std::uint64_t poses_queue_overflow{0};  // queued poses displaced by newer ones
   std::uint64_t reinitializations{0};     // after max_consecutive_rejections
+  std::uint64_t timeline_restarts{0};     // started over on a new IMU timeline (imu_gate.timeline_changes)
   std::uint64_t resets{0};                // reset() calls
   double last_nis{0.0};                   // r^T S^-1 r of the latest gated pose (6 dof)
 };
@@ -101,12 +105,17 @@ class PoseImuEkf {
   PoseImuEkf(PoseImuEkf&&) noexcept;
   PoseImuEkf& operator=(PoseImuEkf&&) noexcept;
 
-  /// Propagates to imu.stamp_ns (dt from consecutive stamps). A duplicate, backwards or
-  /// non-finite sample is ignored and counted; the returned estimate is then the previous one.
+  /// Propagates to imu.stamp_ns (dt from consecutive stamps). Every sample passes a SampleGate first: a
+  /// duplicate, reordered, far-future (more than 1 s ahead) or non-finite sample is ignored and counted,
+  /// and the returned estimate is then the previous one. A new timeline (the gate's kNewTimeline: the
+  /// plant restarted) starts the filter over as reset() does.
   const StateEstimate& add_imu(const ImuInput& imu);
+  /// What the gate said about the latest add_imu() sample (accepted() true: it was used).
+  SampleVerdict last_imu_verdict() const;
   /// Fuses a pose at its stamp (see PoseResult).
   PoseResult add_pose(const PoseInput& pose);
-  /// Back to initializing; statistics are kept, resets counted.
+  /// Back to initializing from the next samples and poses: the IMU history and its timeline are cleared,
+  /// so a reset recovers from any stamp seen before. Statistics are kept, resets counted.
   void reset();
 
   const StateEstimate& estimate() const;

@@ -59,6 +59,16 @@ struct RotorReport {
   double min_rad_s{0.0}, max_rad_s{0.0};
 };
 
+/// A component's counters in its last recorded status. `rejections`: those that count rejected or dropped
+/// input (mavstack::is_rejection_counter) and are not 0.
+struct ComponentReport {
+  std::string component, process;
+  int level{0};
+  std::string message;
+  std::vector<std::pair<std::string, std::uint64_t>> counters;
+  std::vector<std::pair<std::string, std::uint64_t>> rejections;
+};
+
 struct FlightReport {
   std::string file;
   std::uint64_t messages{0}, undecodable{0};
@@ -68,6 +78,7 @@ struct FlightReport {
   std::vector<TopicReport> topics;
   std::vector<LatencyReport> latency;
   std::vector<RotorReport> rotors;  // true rotor speeds (ground truth)
+  std::vector<ComponentReport> components;  // final status counters, in first-seen order
   std::vector<std::string> warnings;
 };
 

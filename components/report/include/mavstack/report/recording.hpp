@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace mavstack::report {
@@ -64,6 +65,15 @@ struct ChainSample {
   std::uint64_t publish_time_ns{0};
 };
 
+/// The last recorded status of one component: its level and its counters at the end of the recording.
+struct ComponentStatusSample {
+  std::string component, process;  // component_name, process_name
+  std::uint64_t stamp_ns{0};
+  int level{0};  // msg::StatusLevel
+  std::string message;
+  std::vector<std::pair<std::string, std::uint64_t>> counters;  // in the component's order
+};
+
 struct Recording {
   std::string file;
   std::uint64_t messages{0};               // read from the file
@@ -75,5 +85,6 @@ struct Recording {
   std::vector<StateSample> state;          // sorted by stamp
   std::vector<PhaseWindow> phases;         // sorted by start, one per index
   std::array<std::vector<ChainSample>, kChainTopics> chain;  // in file order
+  std::vector<ComponentStatusSample> final_status;           // one per component, in first-seen order
 };
 }  // namespace mavstack::report

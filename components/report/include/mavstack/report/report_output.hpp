@@ -10,7 +10,7 @@
 
 namespace mavstack::report {
 /// One JSON object (keys: file, messages, undecodable, phases, overall, estimator, topics, latency_us,
-/// rotors, plots, warnings). Lengths in m, times in s, latencies in us; non-finite numbers as null.
+/// rotors, components, plots, warnings). Lengths in m, times in s, latencies in us; non-finite numbers as null.
 std::string to_json(const FlightReport& report, const std::vector<std::string>& plots);
 
 /// A self-contained page (no scripts): the tables of the report and an <img> per plot (file names

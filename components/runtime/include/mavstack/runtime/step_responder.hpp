@@ -26,6 +26,8 @@ class StepResponder {
     last_ = out;
     stamp_ = stamp_ns;
   }
+  /// Forgets the steps answered (the component started over on a new timeline of stamps).
+  void reset() { stamp_.reset(); }
   const Out& last() const { return last_; }
   std::uint64_t repeats() const { return repeats_; }
 
