@@ -25,6 +25,7 @@ if(MAVSTACK_WERROR)
   list(APPEND MAVSTACK_WARNINGS -Werror)
 endif()
 add_compile_options("$<$<COMPILE_LANGUAGE:CXX>:${MAVSTACK_WARNINGS}>")
+include(cmake/sanitizers.cmake)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)

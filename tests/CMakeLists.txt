@@ -3,7 +3,7 @@
 add_executable(dds_runtime_test dds/dds_runtime_test.cpp)
 target_link_libraries(dds_runtime_test PRIVATE mavstack::builtin mavstack::runtime mavstack::dds mavstack::config
                                                mavstack::common mavstack_test_support GTest::gtest_main)
-gtest_discover_tests(dds_runtime_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
+gtest_discover_tests(dds_runtime_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS tsan TIMEOUT 120)
 
 # Config errors: `mav` names file, line, column, key path and reason, exits 2, starts nothing.
 set(plant_process_file ${MAVSTACK_SOURCE_DIR}/deploy/processes/stack/plant.yaml)
@@ -120,7 +120,7 @@ add_executable(roundtrip_test dds/roundtrip_test.cpp)
 target_link_libraries(roundtrip_test PRIVATE mavstack::dds mavstack_test_support GTest::gtest_main)
 target_compile_definitions(roundtrip_test PRIVATE MAVSTACK_ECHO_PEER="$<TARGET_FILE:echo_peer>")
 add_dependencies(roundtrip_test echo_peer)
-gtest_discover_tests(roundtrip_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 180)
+gtest_discover_tests(roundtrip_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS tsan TIMEOUT 180)
 
 # Foxglove reads our IDL and CDR (node + @foxglove/omgidl-*).
 add_subdirectory(foxglove)
@@ -131,26 +131,26 @@ add_executable(control_nodes_test control/control_nodes_test.cpp)
 target_link_libraries(control_nodes_test PRIVATE mavstack::builtin mavstack::runtime mavstack::dds mavstack::config
   mavstack::position_control mavstack::rate_control mavstack::allocation mavstack::trajectory_msg mavstack::common
   GTest::gtest_main)
-gtest_discover_tests(control_nodes_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
+gtest_discover_tests(control_nodes_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS tsan TIMEOUT 120)
 
 # Lockstep without an outer loop: the rate loop's fallback answers the plant's final call, for retries 0..3.
 add_executable(lockstep_fallback_test control/lockstep_fallback_test.cpp)
 target_link_libraries(lockstep_fallback_test PRIVATE mavstack::builtin mavstack::runtime mavstack::dds mavstack::config
   mavstack::rate_control mavstack::common GTest::gtest_main)
 target_include_directories(lockstep_fallback_test PRIVATE support)
-gtest_discover_tests(lockstep_fallback_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
+gtest_discover_tests(lockstep_fallback_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS tsan TIMEOUT 120)
 
 # The trajectory service over DDS: accepted requests published as planned, bad ones rejected with a reason.
 add_executable(trajectory_service_test trajectory/trajectory_service_test.cpp)
 target_link_libraries(trajectory_service_test PRIVATE mavstack::builtin mavstack::runtime mavstack::dds mavstack::config
   mavstack::trajectory mavstack::trajectory_msg mavstack_trajectory_service_conversions GTest::gtest_main)
-gtest_discover_tests(trajectory_service_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
+gtest_discover_tests(trajectory_service_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS tsan TIMEOUT 120)
 
 # The plant node: lockstep over DDS equals the core bit for bit; timeouts re-requested and counted.
 add_executable(plant_node_test sim/plant_node_test.cpp)
 target_link_libraries(plant_node_test PRIVATE mavstack::builtin mavstack::runtime mavstack::dds mavstack::config
   mavstack::sim mavstack_sim_conversions mavstack::allocation mavstack::common GTest::gtest_main)
-gtest_discover_tests(plant_node_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
+gtest_discover_tests(plant_node_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS tsan TIMEOUT 120)
 
 # mav launch: deployment start order, failures named, restart, signals, --host, config errors.
 add_test(NAME mav_launch COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/launch/launch_test.sh ${mav})
@@ -236,7 +236,7 @@ add_test(NAME config_error.run_bad_observers
 # The estimator node over DDS: initialization and reset on request.
 add_executable(estimator_node_test estimation/estimator_node_test.cpp)
 target_link_libraries(estimator_node_test PRIVATE mavstack::builtin mavstack::runtime mavstack::dds mavstack::config GTest::gtest_main)
-gtest_discover_tests(estimator_node_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
+gtest_discover_tests(estimator_node_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS tsan TIMEOUT 120)
 
 # One real-time flight (plant on the wall clock): it must fly; bounds loose for a noisy shared machine.
 add_test(NAME fly_realtime_composed
@@ -273,7 +273,7 @@ add_executable(sysid_node_test sysid/sysid_node_test.cpp)
 target_link_libraries(sysid_node_test PRIVATE mavstack::builtin mavstack::runtime mavstack::dds mavstack::config
   mavstack::sysid_excitation mavstack_sim_conversions mavstack::allocation mavstack::vehicle mavstack::common
   GTest::gtest_main)
-gtest_discover_tests(sysid_node_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 180)
+gtest_discover_tests(sysid_node_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS tsan TIMEOUT 180)
 
 # DDS tests that host a process spec on a thread (support/hosted_process.hpp).
 foreach(t control_nodes_test estimator_node_test plant_node_test trajectory_service_test sysid_node_test)

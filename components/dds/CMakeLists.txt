@@ -13,7 +13,7 @@ target_link_libraries(mavstack_dds PUBLIC mavstack::idl PRIVATE mavstack::config
 if(MAVSTACK_BUILD_TESTS)
   add_executable(dds_test test/topic_catalog_test.cpp test/deadline_monitor_test.cpp test/stamp_decimator_test.cpp)
   target_link_libraries(dds_test PRIVATE mavstack::dds GTest::gtest_main)
-  gtest_discover_tests(dds_test PROPERTIES TIMEOUT 60)
+  gtest_discover_tests(dds_test PROPERTIES LABELS tsan TIMEOUT 60)
 endif()
 
 if(MAVSTACK_BUILD_BENCHMARKS)

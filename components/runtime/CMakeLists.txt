@@ -30,9 +30,9 @@ if(MAVSTACK_BUILD_TESTS)
     TWICE_PLUGIN="$<TARGET_FILE:runtime_test_twice_plugin>")
   add_dependencies(runtime_test runtime_test_probe_plugin runtime_test_bad_abi_plugin
                    runtime_test_no_entry_point_plugin runtime_test_twice_plugin)
-  gtest_discover_tests(runtime_test)
+  gtest_discover_tests(runtime_test PROPERTIES LABELS tsan)
   # Child processes only (/bin/sh, /bin/sleep): no DDS.
   add_executable(supervisor_test test/supervisor_test.cpp)
   target_link_libraries(supervisor_test PRIVATE mavstack::runtime GTest::gtest_main)
-  gtest_discover_tests(supervisor_test PROPERTIES TIMEOUT 60)
+  gtest_discover_tests(supervisor_test PROPERTIES LABELS tsan TIMEOUT 60)
 endif()

@@ -20,4 +20,4 @@ target_link_libraries(observer_match_test PRIVATE mavstack::recorder mavstack::b
                                                   mavstack::config mavstack_test_support GTest::gtest_main)
 target_compile_definitions(observer_match_test PRIVATE MAVSTACK_OBSERVER_PEER="$<TARGET_FILE:observer_peer>")
 add_dependencies(observer_match_test observer_peer)
-gtest_discover_tests(observer_match_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
+gtest_discover_tests(observer_match_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS tsan TIMEOUT 120)

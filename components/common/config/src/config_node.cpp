@@ -209,6 +209,10 @@ ConfigNode::ConfigNode(YAML::Node node, std::string file, std::string path, YAML
       line_(one_based(mark.line)),
       column_(line_ > 0 ? one_based(mark.column) : 0) {}
 
+ConfigNode::ConfigNode(const ConfigNode& other) = default;
+ConfigNode::ConfigNode(ConfigNode&& other) = default;
+ConfigNode::~ConfigNode() = default;
+
 ConfigNode ConfigNode::parse(const std::string& text, const std::string& name) {
   // Initialized once: assigning to a YAML::Node that refers to a tree rewrites that tree.
   const YAML::Node root = [&] {

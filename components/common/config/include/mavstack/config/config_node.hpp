@@ -54,6 +54,13 @@ class ConfigNode {
   /// @throws ConfigError at the first of the two that is neither a map nor null.
   static ConfigNode merged(const ConfigNode& base, const ConfigNode& overlay);
 
+  // Out of line: YAML::Node's copy constructor and destructor are inline functions defined in yaml-cpp's
+  // impl.h, which only the .cpp includes; used inline here they linked only while some other object
+  // happened to carry a copy (a clang -O1 build of the runtime had none).
+  ConfigNode(const ConfigNode& other);
+  ConfigNode(ConfigNode&& other);
+  ~ConfigNode();
+  ConfigNode& operator=(const ConfigNode&) = delete;
 
   const std::string& file() const { return file_; }
   const std::string& key_path() const { return path_; }  // empty at the root

@@ -1,0 +1,75 @@
+#!/usr/bin/env bash
+# Sanitizer builds of mavstack with clang-14, run by `scripts/setup.sh test` after the normal suite:
+#   asan   build-asan: the whole suite with address,undefined; every test but those labelled `timing`
+#   tsan   build-tsan: the DDS, runtime and cross-component thread tests with thread (ctest label `tsan`)
+#   all    both (the default)
+# Any report fails the run: ASan/LSan/UBSan/TSan halt the process with a non-zero exit, so the test fails.
+# Suppressions (tests/sanitizers/*.supp) name frames of third-party libraries only, each with its reason.
+# MAVSTACK_ASAN_CMAKE_ARGS / MAVSTACK_TSAN_CMAKE_ARGS: extra cmake options for a build (e.g. the fuzz
+# harnesses: -DMAVSTACK_FUZZ=ON); MAVSTACK_ASAN_CTEST_ARGS: extra ctest selection for the asan run.
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+mode=${1:-all}
+jobs=${MAVSTACK_JOBS:-2}
+supp=$root/tests/sanitizers
+
+# -O1 and line tables only: the usual sanitizer setting, half the compile time of -O2 -g with the same
+# reports (file:line in every frame). Benchmarks are not built: their smoke tests are timing runs.
+common=(-DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo
+        "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only -DNDEBUG"
+        "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only -DNDEBUG"
+        -DMAVSTACK_WERROR=ON -DMAVSTACK_BUILD_BENCHMARKS=OFF)
+read -r -a asan_extra <<< "${MAVSTACK_ASAN_CMAKE_ARGS:-}"
+read -r -a tsan_extra <<< "${MAVSTACK_TSAN_CMAKE_ARGS:-}"
+read -r -a asan_ctest_extra <<< "${MAVSTACK_ASAN_CTEST_ARGS:-}"
+
+# What TSan builds: the executables of the tests labelled `tsan` (and the peers they start). A `tsan`
+# test whose executable is missing here is caught below (ctest would list it as *_NOT_BUILT, unlabelled).
+tsan_targets=(dds_test runtime_test supervisor_test dds_runtime_test roundtrip_test echo_peer
+              control_nodes_test lockstep_fallback_test estimator_node_test plant_node_test
+              trajectory_service_test sysid_node_test observer_match_test observer_peer)
+
+stage() { echo "== sanitizers: $* ($(date +%T))"; }
+
+run_asan() {
+  local build=$root/build-asan
+  stage "asan: configure"
+  cmake -S "$root" -B "$build" "${common[@]}" -DMAVSTACK_SANITIZE=address,undefined "${asan_extra[@]}"
+  stage "asan: build"
+  cmake --build "$build" -j "$jobs"
+  stage "asan: test"
+  # detect_leaks: a leak fails its test like any other report. abort_on_error off: exit code, no core.
+  export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=0:print_stacktrace=1:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1"
+  export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
+  export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:suppressions=$supp/ubsan.supp"
+  (cd "$build" && ctest -j "$jobs" --output-on-failure --timeout 600 -LE timing "${asan_ctest_extra[@]}")
+  unset ASAN_OPTIONS LSAN_OPTIONS UBSAN_OPTIONS
+}
+
+run_tsan() {
+  local build=$root/build-tsan
+  stage "tsan: configure"
+  cmake -S "$root" -B "$build" "${common[@]}" -DMAVSTACK_SANITIZE=thread "${tsan_extra[@]}"
+  stage "tsan: build (${tsan_targets[*]})"
+  cmake --build "$build" -j "$jobs" --target "${tsan_targets[@]}"
+  stage "tsan: test"
+  if (cd "$build" && ctest -N | grep -q _NOT_BUILT); then
+    local missing
+    missing=$(cd "$build" && ctest -N | grep -o '[a-z_]*_NOT_BUILT' | sed 's/_NOT_BUILT//' | sort -u)
+    for t in $missing; do
+      grep -q "gtest_discover_tests($t .*tsan" -r "$root" --include=CMakeLists.txt \
+        && { echo "sanitizers: $t is labelled tsan but not in tsan_targets" >&2; exit 1; }
+    done
+  fi
+  export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:history_size=4:suppressions=$supp/tsan.supp"
+  (cd "$build" && ctest -j "$jobs" --output-on-failure --timeout 600 -L tsan)
+  unset TSAN_OPTIONS
+}
+
+case $mode in
+  asan) run_asan ;;
+  tsan) run_tsan ;;
+  all) run_asan; run_tsan ;;
+  *) echo "usage: $0 [asan|tsan|all]" >&2; exit 2 ;;
+esac
+stage "$mode: clean"
