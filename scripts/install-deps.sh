@@ -15,6 +15,7 @@ packages=(
   python3                                          # checkers of some CLI tests
   python3-yaml                                     # scripts/latency_chain_bench.py reads deployment files
   gnuplot-nox                                      # plots of `mav report`
+  clang-14 libclang-rt-14-dev                      # scripts/sanitizers.sh: ASan+UBSan and TSan builds
 )
 command -v node >/dev/null 2>&1 && command -v npm >/dev/null 2>&1 || packages+=(nodejs npm)
 

@@ -38,8 +38,11 @@ run_asan() {
   stage "asan: build"
   cmake --build "$build" -j "$jobs"
   stage "asan: test"
-  # detect_leaks: a leak fails its test like any other report. abort_on_error off: exit code, no core.
-  export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=0:print_stacktrace=1:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1"
+  # detect_leaks: a leak fails its test like any other report. new_delete_type_mismatch=0: Fast DDS 2.9
+  # deletes its StatisticsReaderImpl (64 bytes) through a 56-byte base in ~RTPSReader, in every participant's
+  # teardown, both frames inside libfastrtps; ASan has no suppression by frame for this check, so it is off
+  # (-Wdelete-non-virtual-dtor, part of -Wall -Werror, guards our own code against the same mistake).
+  export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=0:print_stacktrace=1:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1:new_delete_type_mismatch=0"
   export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
   export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:suppressions=$supp/ubsan.supp"
   (cd "$build" && ctest -j "$jobs" --output-on-failure --timeout 600 -LE timing "${asan_ctest_extra[@]}")

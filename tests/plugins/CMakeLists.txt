@@ -9,7 +9,8 @@ set_tests_properties(out_of_tree_geometry_plugin PROPERTIES TIMEOUT 600)
 # lockstep flight with the installed mav that has both in the loop (install_test.sh says what is checked).
 add_test(NAME installed_mav_flies_out_of_tree_plugins
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR} 150)
-set_tests_properties(installed_mav_flies_out_of_tree_plugins PROPERTIES TIMEOUT 600)
+set_tests_properties(installed_mav_flies_out_of_tree_plugins PROPERTIES TIMEOUT 600
+  ENVIRONMENT "MAVSTACK_SANITIZE=${MAVSTACK_SANITIZE}")
 
 # `mav alloc` on the shipped FireFly: rotor 1 lost leaves roll, pitch and thrust (yaw one-sided).
 set(mav $<TARGET_FILE:mav>)

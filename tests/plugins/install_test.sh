@@ -26,11 +26,17 @@ prefix=$work/mavstack share=$work/mavstack/share/mavstack mav=$work/mavstack/bin
 # the source or build tree compiled in (debug information aside: it is not read at run time).
 if ldd "$mav" | grep libmavstack_ | grep -v " => $prefix/"; then fail "mav links libraries outside $prefix"; fi
 source_dir=$(cd "$plugins/../.." && pwd)
-for f in "$mav" "$prefix"/lib/libmavstack_*.so.*.*.*; do
-  if readelf -p .rodata "$f" | grep -F -e "$source_dir" -e "$(cd "$build" && pwd)"; then
-    fail "$f has a path of the source or build tree in its read-only data"
-  fi
-done
+# A sanitizer build (MAVSTACK_SANITIZE, set by CMake) keeps file:line and lambda type names of its checks in
+# read-only data by design: it is never installed as a product, so only the other checks hold for it.
+if [[ -n ${MAVSTACK_SANITIZE:-} ]]; then
+  echo "sanitizer build ($MAVSTACK_SANITIZE): read-only data check skipped"
+else
+  for f in "$mav" "$prefix"/lib/libmavstack_*.so.*.*.*; do
+    if readelf -p .rodata "$f" | grep -F -e "$source_dir" -e "$(cd "$build" && pwd)"; then
+      fail "$f has a path of the source or build tree in its read-only data"
+    fi
+  done
+fi
 
 for example in geometry component; do
   cmake -S "$plugins/out_of_tree_$example" -B "$work/$example-build" -DCMAKE_PREFIX_PATH="$prefix" \
