@@ -29,6 +29,7 @@ if(MAVSTACK_WERROR)
   list(APPEND MAVSTACK_WARNINGS -Werror)
 endif()
 add_compile_options("$<$<COMPILE_LANGUAGE:CXX>:${MAVSTACK_WARNINGS}>")
+include(cmake/sanitizers.cmake)
 
 if(MAVSTACK_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang" OR NOT CMAKE_C_COMPILER_ID STREQUAL "Clang")

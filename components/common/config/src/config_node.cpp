@@ -202,14 +202,16 @@ ConfigError::ConfigError(std::string file, int line, int column, std::string key
       key_path_(std::move(key_path)),
       reason_(std::move(reason)) {}
 
-ConfigNode::ConfigNode(const ConfigNode& other) = default;
-
 ConfigNode::ConfigNode(YAML::Node node, std::string file, std::string path, YAML::Mark mark)
     : node_(std::move(node)),
       file_(std::move(file)),
       path_(std::move(path)),
       line_(one_based(mark.line)),
       column_(line_ > 0 ? one_based(mark.column) : 0) {}
+
+ConfigNode::ConfigNode(const ConfigNode& other) = default;
+ConfigNode::ConfigNode(ConfigNode&& other) = default;
+ConfigNode::~ConfigNode() = default;
 
 ConfigNode ConfigNode::parse(const std::string& text, const std::string& name) {
   // Initialized once: assigning to a YAML::Node that refers to a tree rewrites that tree.
