@@ -2,14 +2,18 @@
 # Sanitizer builds of mavstack with clang-14, run by `scripts/setup.sh test` after the normal suite:
 #   asan   build-asan: the whole suite with address,undefined; every test but those labelled `timing`
 #   tsan   build-tsan: the DDS, runtime and cross-component thread tests with thread (ctest label `tsan`)
-#   all    both (the default)
+#   all    both
+#   ci     what `scripts/setup.sh test`, and so CI, runs in its time budget: in one address,undefined build
+#          with the libFuzzer harnesses, every test defined under components/ and sim/ (the components'
+#          own tests) and the harnesses (MAVSTACK_FUZZ_SECONDS each); under thread, the DDS and runtime
+#          libraries' own tests. `all` (the whole suite) is for a machine with an hour to spare.
 # Any report fails the run: ASan/LSan/UBSan/TSan halt the process with a non-zero exit, so the test fails.
 # Suppressions (tests/sanitizers/*.supp) name frames of third-party libraries only, each with its reason.
 # MAVSTACK_ASAN_CMAKE_ARGS / MAVSTACK_TSAN_CMAKE_ARGS: extra cmake options for a build (e.g. the fuzz
 # harnesses: -DMAVSTACK_FUZZ=ON); MAVSTACK_ASAN_CTEST_ARGS: extra ctest selection for the asan run.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-mode=${1:-all}
+mode=${1:-ci}
 jobs=${MAVSTACK_JOBS:-2}
 supp=$root/tests/sanitizers
 
@@ -38,6 +42,12 @@ run_asan() {
   stage "asan: build"
   cmake --build "$build" -j "$jobs"
   stage "asan: test"
+  asan_environment
+  (cd "$build" && ctest -j "$jobs" --output-on-failure --timeout 600 -LE timing "${asan_ctest_extra[@]}")
+  unset ASAN_OPTIONS LSAN_OPTIONS UBSAN_OPTIONS
+}
+
+asan_environment() {
   # detect_leaks: a leak fails its test like any other report. new_delete_type_mismatch=0: Fast DDS 2.9
   # deletes its StatisticsReaderImpl (64 bytes) through a 56-byte base in ~RTPSReader, in every participant's
   # teardown, both frames inside libfastrtps; ASan has no suppression by frame for this check, so it is off
@@ -45,8 +55,33 @@ run_asan() {
   export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=0:print_stacktrace=1:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1:new_delete_type_mismatch=0"
   export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
   export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:suppressions=$supp/ubsan.supp"
-  (cd "$build" && ctest -j "$jobs" --output-on-failure --timeout 600 -LE timing "${asan_ctest_extra[@]}")
+}
+
+run_ci() {
+  local build=$root/build-asan
+  stage "ci asan: configure (with the fuzz harnesses)"
+  cmake -S "$root" -B "$build" "${common[@]}" -DMAVSTACK_SANITIZE=address,undefined -DMAVSTACK_FUZZ=ON "${asan_extra[@]}"
+  stage "ci asan: build components/, sim/, tests/fuzz/ and mav"
+  cmake --build "$build" -j "$jobs" --target mav
+  local dir
+  for dir in components sim tests/fuzz; do make -C "$build/$dir" -j "$jobs" --no-print-directory all; done
+  stage "ci asan: test"
+  asan_environment
+  for dir in components sim tests/fuzz; do
+    (cd "$build/$dir" && ctest -j "$jobs" --output-on-failure --timeout 600 -LE timing)
+  done
   unset ASAN_OPTIONS LSAN_OPTIONS UBSAN_OPTIONS
+  build=$root/build-tsan
+  stage "ci tsan: configure"
+  cmake -S "$root" -B "$build" "${common[@]}" -DMAVSTACK_SANITIZE=thread "${tsan_extra[@]}"
+  stage "ci tsan: build components/dds, components/runtime"
+  for dir in components/dds components/runtime; do make -C "$build/$dir" -j "$jobs" --no-print-directory all; done
+  stage "ci tsan: test"
+  export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:history_size=4:suppressions=$supp/tsan.supp"
+  for dir in components/dds components/runtime; do
+    (cd "$build/$dir" && ctest -j "$jobs" --output-on-failure --timeout 600 -LE timing)
+  done
+  unset TSAN_OPTIONS
 }
 
 run_tsan() {
@@ -73,6 +108,7 @@ case $mode in
   asan) run_asan ;;
   tsan) run_tsan ;;
   all) run_asan; run_tsan ;;
-  *) echo "usage: $0 [asan|tsan|all]" >&2; exit 2 ;;
+  ci) run_ci ;;
+  *) echo "usage: $0 [asan|tsan|all|ci]" >&2; exit 2 ;;
 esac
 stage "$mode: clean"

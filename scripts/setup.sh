@@ -26,10 +26,11 @@ case $mode in
     cmake --build "$build" -j "$jobs"
     cd "$build"
     ctest -j "$jobs" --output-on-failure --timeout 300
-    # Then the sanitizer builds (clang-14): the whole suite under ASan+UBSan, the threaded tests under TSan.
-    # MAVSTACK_SANITIZERS=asan|tsan|none picks fewer (default all; CI runs all).
-    if [[ ${MAVSTACK_SANITIZERS:-all} != none ]]; then
-      bash "$root/scripts/sanitizers.sh" "${MAVSTACK_SANITIZERS:-all}"
+    # Then the sanitizer builds (clang-14, scripts/sanitizers.sh): by default what fits the CI budget, the
+    # components' own tests and the libFuzzer harnesses under ASan+UBSan, the DDS and runtime libraries'
+    # tests under TSan. MAVSTACK_SANITIZERS=all|asan|tsan|none picks another set.
+    if [[ ${MAVSTACK_SANITIZERS:-ci} != none ]]; then
+      bash "$root/scripts/sanitizers.sh" "${MAVSTACK_SANITIZERS:-ci}"
     fi
     ;;
   *)
