@@ -228,7 +228,9 @@ std::string to_html(const FlightReport& r, const std::vector<std::string>& plots
     o += "<h3>" + html_escape(c.component) + " (" + html_escape(c.process) + ")" +
          (c.message.empty() ? std::string() : ": " + html_escape(c.message)) + "</h3>\n<table>\n" +
          row({"counter", "value"}, "th");
-    for (const auto& [name, value] : c.counters) {
+    for (const auto& counter : c.counters) {
+      const std::string& name = counter.first;
+      const std::uint64_t value = counter.second;
       const bool flagged = std::any_of(c.rejections.begin(), c.rejections.end(),
                                        [&](const auto& f) { return f.first == name; });
       const std::string style = flagged ? " style=\"color:#c00;font-weight:bold\"" : "";
