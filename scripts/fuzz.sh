@@ -22,7 +22,7 @@ dir=$build/tests/fuzz
 failed=()
 for t in "${targets[@]}"; do
   echo "== $t: $seconds s"
-  tests/fuzz/run_fuzz.sh "$dir/$t" "$seconds" "$dir/work/$t" "$dir/seeds/$t" tests/fuzz/regressions/$t || failed+=("$t")
+  MAVSTACK_FUZZ_SEED=${MAVSTACK_FUZZ_SEED:-0} tests/fuzz/run_fuzz.sh "$dir/$t" "$seconds" "$dir/work/$t" "$dir/seeds/$t" tests/fuzz/regressions/$t || failed+=("$t")
 done
 if ((${#failed[@]} > 0)); then
   echo "fuzz.sh: findings in ${failed[*]} (inputs in $dir/work/<target>/)"

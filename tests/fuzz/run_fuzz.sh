@@ -26,7 +26,10 @@ mkdir -p "$work/corpus"
 [[ -d $seeds ]] && cp -n "$seeds"/* "$work/corpus/" 2>/dev/null || true
 log=$work/fuzz.log
 status=0
-"$harness" "${options[@]}" -max_total_time="$seconds" -artifact_prefix="$work/" "$work/corpus" >"$log" 2>&1 || status=$?
+# Seeded (MAVSTACK_FUZZ_SEED, default fixed): ctest explores the same inputs on every run, so a CI result can be
+# reproduced; scripts/fuzz.sh passes a random seed to explore further.
+"$harness" "${options[@]}" -seed="${MAVSTACK_FUZZ_SEED:-20130503}" -max_total_time="$seconds" -artifact_prefix="$work/" \
+  "$work/corpus" >"$log" 2>&1 || status=$?
 grep -E '^#[0-9]+[[:space:]]+DONE|^stat::number_of_executed_units|^stat::peak_rss_mb|^Done' "$log" || true
 findings=("$work"/crash-* "$work"/leak-* "$work"/timeout-* "$work"/oom-* "$work"/slow-unit-*)
 if ((status != 0)); then

@@ -198,6 +198,11 @@ PlanOutcome plan_trajectory(const TrajectoryRequest& request, const TrajectorySe
                                 "apart in magnitude"};
       return out;
     }
+    if (!std::isfinite(result.cost)) {  // finite coefficients whose integrated derivative overflows (fuzz_trajectory)
+      out.rejection = Rejection{"", "the plan's cost overflows (" + format(result.cost) +
+                                        "): distances or durations too extreme to plan"};
+      return out;
+    }
     if (auto fence = geofence_violation(result.trajectory, config)) {
       out.rejection = std::move(fence);
       return out;
