@@ -26,9 +26,11 @@ mkdir -p "$work/corpus"
 [[ -d $seeds ]] && cp -n "$seeds"/* "$work/corpus/" 2>/dev/null || true
 log=$work/fuzz.log
 status=0
+# SECONDS 0: run every seed once (-runs=0), no mutation: what CI does (scripts/sanitizers.sh ci).
+((seconds > 0)) && budget=(-max_total_time="$seconds") || budget=(-runs=0)
 # Seeded (MAVSTACK_FUZZ_SEED, default fixed): ctest explores the same inputs on every run, so a CI result can be
 # reproduced; scripts/fuzz.sh passes a random seed to explore further.
-"$harness" "${options[@]}" -seed="${MAVSTACK_FUZZ_SEED:-20130503}" -max_total_time="$seconds" -artifact_prefix="$work/" \
+"$harness" "${options[@]}" -seed="${MAVSTACK_FUZZ_SEED:-20130503}" "${budget[@]}" -artifact_prefix="$work/" \
   "$work/corpus" >"$log" 2>&1 || status=$?
 grep -E '^#[0-9]+[[:space:]]+DONE|^stat::number_of_executed_units|^stat::peak_rss_mb|^Done' "$log" || true
 findings=("$work"/crash-* "$work"/leak-* "$work"/timeout-* "$work"/oom-* "$work"/slow-unit-*)
