@@ -5,6 +5,8 @@
 #include <cassert>
 #include <cmath>
 
+#include "mavstack/trajectory/piecewise_polynomial.hpp"
+
 namespace mavstack::trajectory {
 namespace {
 constexpr int kMaxCoefficients = 13;
@@ -80,5 +82,14 @@ double max_abs_derivative(const double* c, int count, double duration_s, int n, 
   }
   // Discarded intervals bounded by at most lower (1 + tol); upper is their maximum, never below the truth.
   return std::max(upper, lower) * inv_tn;
+}
+
+double max_abs_derivative(const Segment& segment, int axis, int n, double rel_tol, double offset) {
+  std::array<double, kMaxCoefficients> row{};
+  const int count = static_cast<int>(segment.coefficients.cols());
+  assert(count <= kMaxCoefficients);
+  for (int k = 0; k < count; ++k) row[static_cast<std::size_t>(k)] = segment.coefficients(axis, k);
+  row[0] -= offset;
+  return max_abs_derivative(row.data(), count, segment.duration_s, n, rel_tol);
 }
 }  // namespace mavstack::trajectory

@@ -14,16 +14,12 @@ using Peaks = std::vector<std::array<double, 4>>;
 
 Peaks peaks_of(const PiecewisePolynomial& trajectory, const std::array<bool, 4>& wanted, double rel_tol) {
   Peaks out(trajectory.segment_count(), std::array<double, 4>{{0.0, 0.0, 0.0, 0.0}});
-  double row[16];
   for (std::size_t m = 0; m < trajectory.segment_count(); ++m) {
-    const Segment& s = trajectory.segments()[m];
-    const int count = static_cast<int>(s.coefficients.cols());
     for (int axis = 0; axis < 3; ++axis) {
-      for (int k = 0; k < count; ++k) row[k] = s.coefficients(axis, k);
       for (int n = 1; n <= 4; ++n) {
         if (!wanted[static_cast<std::size_t>(n - 1)]) continue;
         double& p = out[m][static_cast<std::size_t>(n - 1)];
-        p = std::max(p, max_abs_derivative(row, count, s.duration_s, n, rel_tol));
+        p = std::max(p, max_abs_derivative(trajectory.segments()[m], axis, n, rel_tol));
       }
     }
   }

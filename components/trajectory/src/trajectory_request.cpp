@@ -220,14 +220,10 @@ std::optional<Rejection> geofence_violation(const PiecewisePolynomial& trajector
   constexpr char kAxis[] = {'x', 'y', 'z'};
   const Eigen::Vector3d centre = 0.5 * (config.geofence_min_W + config.geofence_max_W);
   const Eigen::Vector3d half = 0.5 * (config.geofence_max_W - config.geofence_min_W);
-  double row[16];
   for (std::size_t m = 0; m < trajectory.segment_count(); ++m) {
     const Segment& s = trajectory.segments()[m];
-    const int count = static_cast<int>(s.coefficients.cols());
     for (int axis = 0; axis < 3; ++axis) {
-      for (int k = 0; k < count; ++k) row[k] = s.coefficients(axis, k);
-      row[0] -= centre(axis);
-      const double reach = max_abs_derivative(row, count, s.duration_s, 0, kTol);
+      const double reach = max_abs_derivative(s, axis, 0, kTol, centre(axis));
       // Touching the fence is allowed (a take-off from the floor z = min); the bound's own tolerance is
       // accepted with it: at most 1e-6 of the half width beyond the fence.
       if (reach <= half(axis) * (1.0 + kTol) + 1e-12) continue;
@@ -236,7 +232,8 @@ std::optional<Rejection> geofence_violation(const PiecewisePolynomial& trajector
       for (int i = 0; i <= 256; ++i) {
         const double t = s.duration_s * i / 256.0;
         double v = 0.0;
-        for (int k = count - 1; k >= 0; --k) v = v * t + row[k];
+        for (Eigen::Index k = s.coefficients.cols() - 1; k >= 0; --k) v = v * t + s.coefficients(axis, k);
+        v -= centre(axis);
         if (std::abs(v) > std::abs(extreme)) extreme = v;
       }
       const double bound = centre(axis) + std::copysign(reach, extreme);

@@ -9,4 +9,9 @@ namespace mavstack::trajectory {
 /// interval ends and at a start-up grid. Unlike sampling it cannot miss a narrow peak.
 /// Preconditions: count <= 13, 0 <= n, T > 0.
 double max_abs_derivative(const double* c, int count, double duration_s, int n, double rel_tol = 1e-6);
+
+struct Segment;
+/// The same bound for one axis (0..3) of a trajectory segment, of p - offset (offset shifts the value
+/// only, n = 0: the distance from a point, e.g. a geofence's centre).
+double max_abs_derivative(const Segment& segment, int axis, int n, double rel_tol = 1e-6, double offset = 0.0);
 }  // namespace mavstack::trajectory
