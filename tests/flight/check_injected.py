@@ -17,7 +17,7 @@ import subprocess
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
-from checks import Checks  # noqa: E402
+from checks import Checks, flight_options  # noqa: E402
 
 IMU_READERS = ("estimator", "rate_controller")
 
@@ -25,14 +25,7 @@ IMU_READERS = ("estimator", "rate_controller")
 def main():
     mav, injector, scenario, domain, out_dir = sys.argv[1:6]
     rest = sys.argv[6:]
-    extra = []
-    if rest and rest[0] == "--deploy":
-        extra, rest = ["--deploy", rest[1]], rest[2:]
-    bounds = {}
-    for spec in rest:
-        name, values = spec.split("=")
-        parts = [float(v) for v in values.split(":")] + [float("inf")] * 2
-        bounds[name] = parts[:3]
+    extra, bounds = flight_options(rest)
     os.makedirs(out_dir, exist_ok=True)
     rec = os.path.join(out_dir, "flight.mcap")
     peer = subprocess.Popen([injector, domain], stdout=subprocess.PIPE, text=True)

@@ -20,7 +20,7 @@ import subprocess
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
-from checks import Checks  # noqa: E402
+from checks import Checks, flight_options  # noqa: E402
 
 RELIABLE = {"mavstack/trajectory", "mavstack/trajectory_request", "mavstack/trajectory_reply",
             "mavstack/flight_phase", "mavstack/status"}
@@ -33,14 +33,7 @@ PERIODIC = {"mavstack/imu": 1000, "mavstack/rotor_speeds": 1000, "mavstack/groun
 def main():
     mav, scenario, domain, out_dir = sys.argv[1:5]
     rest = sys.argv[5:]
-    extra = []
-    if rest and rest[0] == "--deploy":
-        extra, rest = ["--deploy", rest[1]], rest[2:]
-    bounds = {}
-    for spec in rest:
-        name, values = spec.split("=")
-        parts = [float(v) for v in values.split(":")] + [float("inf")] * 2
-        bounds[name] = parts[:3]
+    extra, bounds = flight_options(rest)
     os.makedirs(out_dir, exist_ok=True)
     rec = os.path.join(out_dir, "flight.mcap")
     fly = subprocess.run([mav, "fly", scenario, "--json", "--domain", domain, "--record", rec] + extra,

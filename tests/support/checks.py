@@ -18,3 +18,17 @@ class Checks:
     def finish(self):
         print(f"{self.count - self.failed} passed, {self.failed} failed")
         return 1 if self.failed else 0
+
+
+def flight_options(args):
+    """The trailing arguments of the flight checkers: an optional "--deploy FILE", then PHASE=RMS[:MAX[:X]]
+    bounds (missing ones are infinite). Returns (extra mav fly arguments, {phase: [rms, max, x]})."""
+    extra = []
+    if args and args[0] == "--deploy":
+        extra, args = ["--deploy", args[1]], args[2:]
+    bounds = {}
+    for spec in args:
+        name, values = spec.split("=")
+        parts = [float(v) for v in values.split(":")] + [float("inf")] * 2
+        bounds[name] = parts[:3]
+    return extra, bounds
