@@ -223,7 +223,14 @@ add_test(NAME fly_injected_samples
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/flight/check_injected.py ${mav} $<TARGET_FILE:sample_injector>
           ${CMAKE_CURRENT_SOURCE_DIR}/flight/injected_lockstep.yaml 173 ${CMAKE_CURRENT_BINARY_DIR}/injected_samples
           takeoff=0.05:0.1 diagonal=0.05:0.1:0.03 land=0.05:0.1)
-set_tests_properties(fly_injected_samples PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+# The same composed in one process: there the estimator's ordered imu reader and the rate loop's share a
+# participant (Fast DDS 2.9 aborted the process on the injector's first sample before reader_core.cpp made
+# them agree on data sharing).
+add_test(NAME fly_injected_samples_composed
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/flight/check_injected.py ${mav} $<TARGET_FILE:sample_injector>
+          ${CMAKE_CURRENT_SOURCE_DIR}/flight/injected_lockstep.yaml 174 ${CMAKE_CURRENT_BINARY_DIR}/injected_samples_composed
+          --deploy ${MAVSTACK_SOURCE_DIR}/deploy/deployments/sim_composed.yaml takeoff=0.05:0.1 diagonal=0.05:0.1:0.03 land=0.05:0.1)
+set_tests_properties(fly_injected_samples fly_injected_samples_composed PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
 
 # Flights complete with 0 to 3 retries, and are the same flight.
 add_test(NAME fly_lockstep_retries

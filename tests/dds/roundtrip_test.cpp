@@ -23,6 +23,7 @@
 namespace mavstack {
 namespace {
 constexpr int kDomain = 65;
+constexpr int kMixedDomain = 197;
 constexpr double kMatchTimeoutS = 20.0;
 
 using test::wait_until;
@@ -90,6 +91,47 @@ TEST(RoundTrip, EveryTopicTypeCrossesTwoProcessesWithItsQos) {
     ++checked;
   }
   EXPECT_EQ(checked, static_cast<int>(dds::TopicCatalog::builtin().topics().size()));
+}
+
+// Readers of one topic in one participant agree on data sharing (reader_core.cpp; the composed flight
+// fly_injected_samples_composed is the case that aborted): a reader in write order (no data sharing) created
+// after a data-sharing one has the first recreated without it, and both then get another process's samples.
+TEST(RoundTrip, AReaderRecreatedWithoutDataSharingKeepsReceiving) {
+  EchoPeer peer(kMixedDomain);
+  dds::ParticipantOptions o;
+  o.domain_id = kMixedDomain;
+  o.name = "roundtrip_test";
+  dds::Participant participant(o);
+  const msg::TypeEntry& type = *msg::find_type(dds::TopicCatalog::builtin().find("imu")->type);
+  std::mutex m;
+  std::condition_variable cv;
+  int got[2] = {0, 0};
+  dds::EndpointOptions shared, ordered;
+  shared.topic_suffix = ordered.topic_suffix = "/echo";
+  ordered.in_write_order = true;
+  auto count = [&](int i) {
+    return [&, i](const void*, const dds::SampleInfo&) {
+      std::lock_guard<std::mutex> lock(m);
+      ++got[i];
+      cv.notify_all();
+    };
+  };
+  dds::detail::ReaderCore first(participant, "imu", type, shared, count(0));
+  dds::detail::ReaderCore second(participant, "imu", type, ordered, count(1));
+  dds::detail::WriterCore writer(participant, "imu", type, {});
+  ASSERT_TRUE(writer.wait_for_matched(1, kMatchTimeoutS));
+  ASSERT_TRUE(first.wait_for_matched(1, kMatchTimeoutS));
+  ASSERT_TRUE(second.wait_for_matched(1, kMatchTimeoutS));
+  test::AnySample sample(type);
+  test::fill_sample(type, sample.get(), 7);
+  bool both = false;
+  for (int attempt = 0; attempt < 200 && !both; ++attempt) {  // best effort: resend, bounded
+    ASSERT_TRUE(writer.write(sample.get()));
+    std::unique_lock<std::mutex> lock(m);
+    both = cv.wait_for(lock, std::chrono::milliseconds(50), [&] { return got[0] >= 10 && got[1] >= 10; });
+  }
+  std::lock_guard<std::mutex> lock(m);
+  EXPECT_TRUE(both) << "echoes: first reader " << got[0] << ", second " << got[1] << " (10 each expected)";
 }
 
 // The fill is deterministic per seed and differs between seeds (otherwise the round trip proves little).

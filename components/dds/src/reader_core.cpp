@@ -5,6 +5,7 @@
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 
 #include <stdexcept>
+#include <vector>
 
 #include "dds_clock.hpp"
 #include "mavstack/common/scheduling.hpp"
@@ -26,6 +27,19 @@ void ReaderCore::Impl::accept(const void* sample, const SampleInfo& sample_info)
   ++state.samples;
   state.deadline.note_sample();
   callback(sample, sample_info);
+}
+
+void ReaderCore::Impl::recreate_without_data_sharing() {
+  reader->set_listener(nullptr);
+  {
+    std::lock_guard<std::mutex> lock(sink->mutex);  // a running callback finishes first
+    participant->subscriber->delete_datareader(reader);
+    qos.data_sharing().off();
+    reader = participant->subscriber->create_datareader(topic, qos, this, fdds::StatusMask::all());
+  }
+  if (reader == nullptr) {
+    throw std::runtime_error("cannot recreate DataReader on topic '" + dds_name + "' without data sharing");
+  }
 }
 
 void ReaderCore::Impl::on_data_available(fdds::DataReader* r) {
@@ -71,16 +85,35 @@ ReaderCore::ReaderCore(Participant& participant, std::string_view topic_key, con
   r.callback = std::move(callback);
   r.type_support = fdds::TypeSupport(type.create_type_support());
   r.buffer = r.type_support->createData();
-  fdds::DataReaderQos qos;
+  fdds::DataReaderQos& qos = r.qos;
   if (r.participant->subscriber->get_datareader_qos_from_profile(r.profile, qos) != ReturnCode_t::RETCODE_OK) {
     r.type_support->deleteData(r.buffer);
     throw std::runtime_error("topic '" + r.dds_name + "': data_reader profile '" + r.profile + "' not found in '" +
                              r.participant->qos_file + "'");
   }
-  if (options.in_write_order) qos.data_sharing().off();
+  // The readers of one topic in one participant agree on data sharing: Fast DDS 2.9 hands a network DATA
+  // sent to the participant (for a reader without data sharing) to every matched reader of it, and a
+  // data-sharing reader aborts on it (ReaderPool::get_payload assertion). Composed in one process, the
+  // estimator's ordered imu reader and the rate loop's would otherwise disagree. The earlier readers of
+  // the topic are recreated without it if needed (at start-up, when components create their readers).
+  std::vector<Impl*> to_recreate;
+  {
+    std::lock_guard<std::mutex> lock(r.participant->mutex);
+    bool off = options.in_write_order || qos.data_sharing().kind() == fdds::OFF;
+    for (Impl* other : r.participant->readers) {
+      if (other->dds_name == r.dds_name && !other->data_sharing()) off = true;
+    }
+    if (off) {
+      qos.data_sharing().off();
+      for (Impl* other : r.participant->readers) {
+        if (other->dds_name == r.dds_name && other->data_sharing()) to_recreate.push_back(other);
+      }
+    }
+  }
+  for (Impl* other : to_recreate) other->recreate_without_data_sharing();
   r.local_qos = summary(qos.reliability().kind, qos.durability().kind, deadline_of(*r.info), qos.history().depth, true);
-  fdds::Topic* topic = r.participant->topic_for(r.dds_name, type);
-  r.reader = r.participant->subscriber->create_datareader(topic, qos, &r, fdds::StatusMask::all());
+  r.topic = r.participant->topic_for(r.dds_name, type);
+  r.reader = r.participant->subscriber->create_datareader(r.topic, qos, &r, fdds::StatusMask::all());
   if (r.reader == nullptr) {
     r.type_support->deleteData(r.buffer);
     throw std::runtime_error("cannot create DataReader on topic '" + r.dds_name + "' with profile '" + r.profile + "'");
