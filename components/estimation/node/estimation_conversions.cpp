@@ -17,6 +17,7 @@ ImuInput to_core(const msg::ImuSample& imu) {
 PoseInput to_core(const msg::PoseMeasurement& pose) {
   PoseInput in;
   in.stamp_ns = pose.header().stamp_ns();
+  in.seq = pose.header().seq();
   in.p_W = to_eigen(pose.p_W());
   in.q_WS = to_quaternion(pose.q_WB());
   Eigen::Matrix<double, 6, 6> c = Eigen::Map<const Eigen::Matrix<double, 6, 6, Eigen::RowMajor>>(pose.covariance().data());

@@ -98,6 +98,7 @@ class PoseImuEkf::Impl {
   virtual SampleVerdict last_imu_verdict() const = 0;
 
   StateEstimate estimate_;
+  std::uint64_t last_pose_seq_{0};  // of the previous numbered pose (0: none since the start or a reset)
   EkfStatistics stats_;
 };
 
@@ -776,8 +777,25 @@ PoseImuEkf::PoseImuEkf(PoseImuEkf&&) noexcept = default;
 PoseImuEkf& PoseImuEkf::operator=(PoseImuEkf&&) noexcept = default;
 
 const StateEstimate& PoseImuEkf::add_imu(const ImuInput& imu) { return impl_->add_imu(imu); }
-PoseResult PoseImuEkf::add_pose(const PoseInput& pose) { return impl_->add_pose(pose); }
-void PoseImuEkf::reset() { impl_->reset(); }
+// Sequence numbers first: a pose repeated or overtaken (one writer, numbered) would be fused twice or out of
+// the order it was measured in. Stamps are the filter's to judge (delayed fusion, too old, far future).
+PoseResult PoseImuEkf::add_pose(const PoseInput& pose) {
+  Impl& e = *impl_;
+  if (pose.seq != 0 && e.last_pose_seq_ != 0 && pose.seq != 1 && pose.seq <= e.last_pose_seq_) {
+    if (pose.seq == e.last_pose_seq_) {
+      ++e.stats_.poses_duplicate;
+      return PoseResult::kDuplicate;
+    }
+    ++e.stats_.poses_reordered;
+    return PoseResult::kReordered;
+  }
+  if (pose.seq != 0) e.last_pose_seq_ = pose.seq;
+  return e.add_pose(pose);
+}
+void PoseImuEkf::reset() {
+  impl_->last_pose_seq_ = 0;
+  impl_->reset();
+}
 const StateEstimate& PoseImuEkf::estimate() const { return impl_->estimate_; }
 const EkfStatistics& PoseImuEkf::statistics() const { return impl_->stats_; }
 int PoseImuEkf::error_dim() const { return impl_->error_dim(); }

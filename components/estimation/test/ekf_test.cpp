@@ -273,6 +273,37 @@ TEST(Ekf, TooOldFutureAndInvalidPosesAreCounted) {
   EXPECT_EQ(s.poses_fused, before.poses_fused + 2);  // the queued one, at 1004 ms
 }
 
+// Numbered poses (header.seq): one repeated is not fused a second time, an older one is not fused out of
+// order; both are counted. A writer that starts again at 1 is followed, unnumbered poses are not checked,
+// and after a reset any number is the first.
+TEST(Ekf, DuplicateAndReorderedPosesAreRejectedAndCounted) {
+  PoseImuEkf ekf{EkfConfig{}};
+  feed_rest(&ekf, 0, 1000);  // last IMU at 999 ms
+  ASSERT_EQ(ekf.estimate().mode, EstimatorMode::kOk);
+  const EkfStatistics before = ekf.statistics();
+  auto numbered = [](std::uint64_t stamp_ns, std::uint64_t seq) {
+    PoseInput p = origin_pose(stamp_ns);
+    p.seq = seq;
+    return p;
+  };
+  EXPECT_EQ(ekf.add_pose(numbered(950 * kMs, 100)), PoseResult::kFused);
+  const Eigen::Matrix<double, kCoreDim, kCoreDim> P = ekf.core_covariance();
+  EXPECT_EQ(ekf.add_pose(numbered(950 * kMs, 100)), PoseResult::kDuplicate);
+  EXPECT_EQ(ekf.add_pose(numbered(900 * kMs, 99)), PoseResult::kReordered);
+  EXPECT_EQ(ekf.core_covariance(), P) << "a rejected pose changed the filter";
+  EXPECT_EQ(ekf.add_pose(numbered(960 * kMs, 101)), PoseResult::kFused);
+  EXPECT_EQ(ekf.add_pose(numbered(970 * kMs, 1)), PoseResult::kFused);  // the writer restarted
+  EXPECT_EQ(ekf.add_pose(origin_pose(980 * kMs)), PoseResult::kFused);  // unnumbered
+  const EkfStatistics& s = ekf.statistics();
+  EXPECT_EQ(s.poses_duplicate, before.poses_duplicate + 1);
+  EXPECT_EQ(s.poses_reordered, before.poses_reordered + 1);
+  EXPECT_EQ(s.poses_fused, before.poses_fused + 4);
+  ekf.reset();
+  feed_rest(&ekf, 1000, 1200);
+  EXPECT_NE(ekf.add_pose(numbered(1150 * kMs, 50)), PoseResult::kReordered);
+  EXPECT_EQ(s.poses_reordered, before.poses_reordered + 1);
+}
+
 // Duplicate, backwards and non-finite IMU samples are ignored and counted, the estimate kept;
 // a long step is counted as a gap and propagated.
 TEST(Ekf, BadImuStampsAreIgnoredAndCounted) {

@@ -14,6 +14,19 @@ constexpr double kPi = 3.14159265358979323846;
 // subnormal numbers, where the solve loses its relative accuracy and the joints are no longer continuous.
 constexpr double kMinWaypointSpacing = 1e-6;  // m
 constexpr const char* kDerivativeKeys[4] = {"velocity", "acceleration", "jerk", "snap"};
+// Physical plausibility of a request for a micro aerial vehicle (docs/ROBUSTNESS.md), checked whatever the
+// geofence. Outside these, planning works in magnitudes where T^10 overflows or rounding swamps the
+// constraints (fuzz_trajectory: a waypoint at 1.1e31 m planned a segment of 1.4e31 s whose derivative
+// bounds are infinite). Inside, durations stay within [1e-3 s, 1e8 s] and every power of them finite.
+constexpr double kMaxAbsPosition = 1e5;          // m from the origin of W
+constexpr double kMinLimit = 1e-3, kMaxLimit = 1e4;  // m/s^n, each finite limit and fixed derivative
+constexpr double kMinSegmentTime = 1e-3, kMaxSegmentTime = 1e5;  // s
+
+std::string range(double lo, double hi, const char* unit) {
+  std::ostringstream s;
+  s << "[" << lo << ", " << hi << "] " << unit;
+  return s.str();
+}
 
 std::string waypoint_key(std::size_t k, const char* field) {
   return "waypoints[" + std::to_string(k) + "]." + field;
@@ -38,20 +51,33 @@ std::optional<Rejection> validate_request(const TrajectoryRequest& request, cons
   }
   for (std::size_t k = 0; k < wps.size(); ++k) {
     if (!wps[k].position_W.allFinite()) return Rejection{waypoint_key(k, "position"), "must be finite"};
+    if (wps[k].position_W.cwiseAbs().maxCoeff() > kMaxAbsPosition) {
+      return Rejection{waypoint_key(k, "position"), vec(wps[k].position_W) + ": each coordinate must be in " +
+                                                        range(-kMaxAbsPosition, kMaxAbsPosition, "m")};
+    }
     if (wps[k].yaw && !std::isfinite(*wps[k].yaw)) return Rejection{waypoint_key(k, "yaw"), "must be finite"};
     for (int n = 0; n < 4; ++n) {
       const auto& d = wps[k].derivatives_W[static_cast<std::size_t>(n)];
       if (d && !d->allFinite()) return Rejection{waypoint_key(k, kDerivativeKeys[n]), "must be finite"};
+      if (d && d->cwiseAbs().maxCoeff() > kMaxLimit) {
+        return Rejection{waypoint_key(k, kDerivativeKeys[n]),
+                         vec(*d) + ": each component must be in " + range(-kMaxLimit, kMaxLimit, "m/s^n")};
+      }
     }
   }
   for (int n = 0; n < 4; ++n) {
     const double l = request.limits.max[static_cast<std::size_t>(n)];
     if (std::isnan(l) || !(l > 0.0)) return Rejection{std::string("limits.") + kDerivativeKeys[n], "must be > 0"};
+    if (std::isfinite(l) && (l < kMinLimit || l > kMaxLimit)) {
+      return Rejection{std::string("limits.") + kDerivativeKeys[n],
+                       "must be in " + range(kMinLimit, kMaxLimit, "m/s^n") + " or unset, got " + format(l)};
+    }
   }
   for (std::size_t m = 0; m < request.segment_times_s.size(); ++m) {
     const double t = request.segment_times_s[m];
-    if (!(std::isfinite(t) && t > 0.0)) {
-      return Rejection{"segment_times[" + std::to_string(m) + "]", "must be finite and > 0, got " + format(t)};
+    if (!(std::isfinite(t) && t >= kMinSegmentTime && t <= kMaxSegmentTime)) {
+      return Rejection{"segment_times[" + std::to_string(m) + "]",
+                       "must be in " + range(kMinSegmentTime, kMaxSegmentTime, "s") + ", got " + format(t)};
     }
   }
   for (std::size_t k = 0; k < wps.size(); ++k) {

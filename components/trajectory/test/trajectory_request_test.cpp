@@ -120,7 +120,32 @@ TEST(PlanTrajectory, RejectsEveryBadRequestKindWithItsReason) {
   expect_rejected(r, "limits.velocity", "must be > 0");
   r = square_request();
   r.segment_times_s = {1.0, -1.0, 1.0, 1.0};
-  expect_rejected(r, "segment_times[1]", "must be finite and > 0");
+  expect_rejected(r, "segment_times[1]", "must be in [0.001, 100000] s, got -1");
+  // Physical plausibility, whatever the geofence (fuzz_trajectory: a waypoint at 1.1e31 m planned a segment
+  // of 1.4e31 s whose derivative bounds overflowed).
+  r = square_request();
+  r.segment_times_s = {1.0, 1.0, 2e5, 1.0};
+  expect_rejected(r, "segment_times[2]", "must be in [0.001, 100000] s, got 200000");
+  r = square_request();
+  r.waypoints[1].position_W.y() = 1.1e31;
+  TrajectoryServiceConfig open;  // no geofence
+  open.geofence_min_W.setConstant(-std::numeric_limits<double>::infinity());
+  open.geofence_max_W.setConstant(std::numeric_limits<double>::infinity());
+  const PlanOutcome far = plan_trajectory(r, open);
+  ASSERT_TRUE(far.rejection.has_value());
+  EXPECT_EQ(far.rejection->key, "waypoints[1].position");
+  EXPECT_NE(far.rejection->reason.find("each coordinate must be in [-100000, 100000] m"), std::string::npos)
+      << far.rejection->reason;
+  r = square_request();
+  r.limits.max[0] = 1e5;
+  expect_rejected(r, "limits.velocity", "must be in [0.001, 10000] m/s^n or unset, got 100000");
+  r = square_request();
+  r.limits.max[1] = 1e-4;
+  expect_rejected(r, "limits.acceleration", "must be in [0.001, 10000] m/s^n or unset, got 0.0001");
+  r = square_request();
+  r.segment_times_s = {1.0, 1.0, 1.0, 1.0};
+  r.waypoints[2].derivatives_W[1] = Eigen::Vector3d(0, -2e4, 0);
+  expect_rejected(r, "waypoints[2].acceleration", "each component must be in [-10000, 10000] m/s^n");
   r = square_request();
   r.segment_times_s = {1.0, 1.0};
   expect_rejected(r, "segment_times", "expected 4 durations");

@@ -37,6 +37,7 @@ struct PoseInput {
   bool has_covariance{false};  // false: the configured pose noise is used
   // [p_W (m^2); small rotation in S (rad^2)], symmetric positive definite.
   Eigen::Matrix<double, 6, 6> covariance{Eigen::Matrix<double, 6, 6>::Identity()};
+  std::uint64_t seq{0};  // the writer's header.seq (0: unnumbered, not checked)
 };
 
 enum class EstimatorMode : std::uint8_t {
@@ -73,6 +74,8 @@ enum class PoseResult : std::uint8_t {
   kTooOld,       // older than the buffer (or than the initialization)
   kFuture,       // further ahead of the IMU than future_tolerance_s
   kInvalid,      // non-finite values or covariance
+  kDuplicate,    // the sequence number of the previous pose again
+  kReordered,    // an older sequence number than the previous pose's (not 1: a restarted writer)
 };
 
 /// Counters since construction (reset() keeps them).
@@ -87,6 +90,8 @@ struct EkfStatistics {
   std::uint64_t poses_too_old{0};
   std::uint64_t poses_future{0};
   std::uint64_t poses_invalid{0};
+  std::uint64_t poses_duplicate{0};  // numbered poses: fused once, not twice
+  std::uint64_t poses_reordered{0};
   std::uint64_t poses_queue_overflow{0};  // queued poses displaced by newer ones
   std::uint64_t reinitializations{0};     // after max_consecutive_rejections
   std::uint64_t timeline_restarts{0};     // started over on a new IMU timeline (imu_gate.timeline_changes)
