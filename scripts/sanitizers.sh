@@ -60,11 +60,11 @@ asan_environment() {
 run_ci() {
   local build=$root/build-asan
   stage "ci asan: configure (with the fuzz harnesses)"
-  # MAVSTACK_FUZZ_SECONDS=0: the harnesses run their regression inputs and every seed once, no mutation. A
-  # seeded 60 s run of fuzz_trajectory failed once in four on this VM and passed three times with the same
-  # seed, so it is not reproducible yet; until that is understood, CI does not fuzz (ctest -L fuzz does).
+  # Each harness replays its regression inputs and seeds, then fuzzes MAVSTACK_FUZZ_SECONDS (60) from a fixed
+  # seed. A timed run reaches further on a faster machine, so a finding can depend on the machine: its input
+  # is kept as build-asan/tests/fuzz/work/<target>/crash-* and printed with the failure.
   cmake -S "$root" -B "$build" "${common[@]}" -DMAVSTACK_SANITIZE=address,undefined -DMAVSTACK_FUZZ=ON \
-    -DMAVSTACK_FUZZ_SECONDS="${MAVSTACK_FUZZ_SECONDS:-0}" "${asan_extra[@]}"
+    -DMAVSTACK_FUZZ_SECONDS="${MAVSTACK_FUZZ_SECONDS:-60}" "${asan_extra[@]}"
   stage "ci asan: build components/, sim/, tests/fuzz/ and mav"
   cmake --build "$build" -j "$jobs" --target mav
   local dir

@@ -317,22 +317,32 @@ TEST(ControlNodes, RateControllerCommandTriggerWaitsForStepZerosSampleAndRepeats
   EXPECT_EQ(again.thrust_m_s2(), first.thrust_m_s2());
 }
 
+// An allocator hosted for the FireFly, and this side's reader of its rotor commands and writer of u_i.
+struct AllocatorRig {
+  explicit AllocatorRig(int domain)
+      : node("process: {name: al, domain_id: " + std::to_string(domain) + "}\n"
+             "components: [{name: al, type: allocator, config: {vehicle: " +
+             paths::data_file("vehicles/firefly.yaml") + "}}]\n"),
+        p(participant_on(domain)) {}
+  bool matched() const { return writer.wait_for_matched(1, kTimeoutS) && reader.wait_for_matched(1, kTimeoutS); }
+  HostedProcess node;
+  dds::Participant p;
+  Inbox<msg::RotorCommand> outputs;
+  dds::Reader<msg::RotorCommand> reader{
+      p, "rotor_command", [this](const msg::RotorCommand& o, const dds::SampleInfo&) { outputs.put(o); }};
+  dds::Writer<msg::AngularAccelThrust> writer{p, "angular_accel_thrust"};
+};
+
 // allocator: rotor speeds equal the core's for the same u_i, reproduce u_i through Eq. 18, and a
 // runtime failure set takes rotor 1 out (speed 0) and removes yaw from the attainable axes.
 TEST(ControlNodes, AllocatorAllocatesAndAppliesRuntimeRotorFailure) {
-  constexpr int kDomain = 68;
+  AllocatorRig rig(68);
   const std::string vehicle = paths::data_file("vehicles/firefly.yaml");
-  HostedProcess node("process: {name: al, domain_id: 68}\n"
-                     "components: [{name: al, type: allocator, config: {vehicle: " + vehicle + "}}]\n");
-  dds::Participant p = participant_on(kDomain);
-  Inbox<msg::RotorCommand> outputs;
-  dds::Reader<msg::RotorCommand> reader(p, "rotor_command",
-                                        [&](const msg::RotorCommand& o, const dds::SampleInfo&) { outputs.put(o); });
-  dds::Writer<msg::AngularAccelThrust> writer(p, "angular_accel_thrust");
-  dds::Writer<msg::RotorFailureSet> failures(p, "rotor_failures");
-  ASSERT_TRUE(writer.wait_for_matched(1, kTimeoutS));
+  Inbox<msg::RotorCommand>& outputs = rig.outputs;
+  dds::Writer<msg::AngularAccelThrust>& writer = rig.writer;
+  dds::Writer<msg::RotorFailureSet> failures(rig.p, "rotor_failures");
+  ASSERT_TRUE(rig.matched());
   ASSERT_TRUE(failures.wait_for_matched(1, kTimeoutS));
-  ASSERT_TRUE(reader.wait_for_matched(1, kTimeoutS));
 
   allocation::GeometryRegistry registry;
   allocation::register_builtin_geometries(registry);
@@ -393,17 +403,10 @@ std::uint64_t counter(const runtime::ProcessResult& result, const std::string& n
 // with the rotor speeds of the last accepted u_i, and counted. A sample stamped an hour ahead gets no
 // answer (it would answer every step to come) and is counted too.
 TEST(ControlNodes, AllocatorAnswersANanRequestWithTheLastAcceptedOne) {
-  constexpr int kDomain = 88;
-  const std::string vehicle = paths::data_file("vehicles/firefly.yaml");
-  HostedProcess node("process: {name: al, domain_id: 88}\n"
-                     "components: [{name: al, type: allocator, config: {vehicle: " + vehicle + "}}]\n");
-  dds::Participant p = participant_on(kDomain);
-  Inbox<msg::RotorCommand> outputs;
-  dds::Reader<msg::RotorCommand> reader(p, "rotor_command",
-                                        [&](const msg::RotorCommand& o, const dds::SampleInfo&) { outputs.put(o); });
-  dds::Writer<msg::AngularAccelThrust> writer(p, "angular_accel_thrust");
-  ASSERT_TRUE(writer.wait_for_matched(1, kTimeoutS));
-  ASSERT_TRUE(reader.wait_for_matched(1, kTimeoutS));
+  AllocatorRig rig(88);
+  Inbox<msg::RotorCommand>& outputs = rig.outputs;
+  dds::Writer<msg::AngularAccelThrust>& writer = rig.writer;
+  ASSERT_TRUE(rig.matched());
   msg::AngularAccelThrust m;
   m.w_dot_cmd_B({0.5, -0.3, 0.1});
   m.thrust_m_s2(9.81);
@@ -429,7 +432,7 @@ TEST(ControlNodes, AllocatorAnswersANanRequestWithTheLastAcceptedOne) {
   const std::size_t before = outputs.items().size();
   writer.publish(m);
   EXPECT_FALSE(outputs.wait_for(before + 1, 0.5)) << "a request from the far future was answered";
-  const runtime::ProcessResult& result = node.stop();
+  const runtime::ProcessResult& result = rig.node.stop();
   EXPECT_GE(counter(result, "angular_accel_thrust_non_finite"), 1u);
   EXPECT_LE(counter(result, "angular_accel_thrust_future"), 1u);
   EXPECT_EQ(counter(result, "angular_accel_thrust_duplicate"), 0u);

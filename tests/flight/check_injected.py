@@ -58,20 +58,11 @@ def main():
         check(False, f"mav report exited with {rep.returncode}")
         return checks.finish()
     report = json.loads(rep.stdout)
-    phases = {p["name"]: p for p in report["phases"]}
     if "injected at" in out:
         stamp_s = int(out.split("injected at ")[1].split()[0]) * 1e-9
         end_s = max((p["end_s"] for p in report["phases"]), default=0.0)
         check(stamp_s < end_s, f"injected at {stamp_s:.3f} s, before the flight's end at {end_s:.3f} s")
-    for name, (max_rms, max_max, max_z) in bounds.items():
-        p = phases.get(name)
-        if p is None:
-            check(False, f"{name}: no such phase in the recording")
-            continue
-        complete = p["samples"] >= p["expected_samples"] - 1 and p["samples"] > 100
-        check(complete and p["rms_m"] < max_rms and p["max_m"] < max_max and p["max_axis_m"][2] < max_z,
-              f"{name}: rms {p['rms_m']:.4f} m (< {max_rms}), max {p['max_m']:.4f} m (< {max_max}), "
-              f"max z {p['max_axis_m'][2]:.4f} m (< {max_z}), {p['samples']} of {p['expected_samples']} samples")
+    checks.phase_bounds(report, bounds)
     est = report["estimator"]
     check(est["samples"] > 1000 and min(est["within_3sigma"]) >= 0.99,
           f"estimator error inside 3 sigma: {[round(v, 4) for v in est['within_3sigma']]} of {est['samples']} (>= 0.99)")

@@ -52,17 +52,7 @@ def main():
     checks = Checks()
     check = checks.check
 
-    phases = {p["name"]: p for p in report["phases"]}
-    for name, (max_rms, max_max, max_z) in bounds.items():
-        p = phases.get(name)
-        if p is None:
-            check(False, f"{name}: no such phase in the recording")
-            continue
-        # expected_samples is the window length times the rate: a window not on the sample grid holds one less
-        complete = p["samples"] >= p["expected_samples"] - 1 and p["samples"] > 100
-        check(complete and p["rms_m"] < max_rms and p["max_m"] < max_max and p["max_axis_m"][2] < max_z,
-              f"{name}: rms {p['rms_m']:.4f} m (< {max_rms}), max {p['max_m']:.4f} m (< {max_max}), "
-              f"max z {p['max_axis_m'][2]:.4f} m (< {max_z}), {p['samples']} of {p['expected_samples']} samples")
+    checks.phase_bounds(report, bounds)
     topics = {}
     for t in report["topics"]:
         topics.setdefault(t["topic"], []).append(t)

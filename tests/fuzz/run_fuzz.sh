@@ -37,6 +37,10 @@ findings=("$work"/crash-* "$work"/leak-* "$work"/timeout-* "$work"/oom-* "$work"
 if ((status != 0)); then
   tail -n 60 "$log"
   echo "$name: FAILED (exit $status); findings: ${findings[*]:-none}"
+  # The bytes too (base64, up to 4 KB each): a CI machine's work folder is gone with it.
+  for f in "${findings[@]}"; do
+    (($(stat -c %s "$f") <= 4096)) && { echo "$(basename "$f") (base64 -d to restore):"; base64 -w 0 "$f"; echo; }
+  done
   exit 1
 fi
 echo "$name: ${seconds} s, no findings; corpus $(ls "$work/corpus" | wc -l) inputs"

@@ -19,6 +19,20 @@ class Checks:
         print(f"{self.count - self.failed} passed, {self.failed} failed")
         return 1 if self.failed else 0
 
+    def phase_bounds(self, report, bounds):
+        """Each phase of `mav report --json` within its bounds (flight_options), and complete: a window not on
+        the sample grid holds one less than its expected_samples."""
+        phases = {p["name"]: p for p in report["phases"]}
+        for name, (max_rms, max_max, max_z) in bounds.items():
+            p = phases.get(name)
+            if p is None:
+                self.check(False, f"{name}: no such phase in the recording")
+                continue
+            complete = p["samples"] >= p["expected_samples"] - 1 and p["samples"] > 100
+            self.check(complete and p["rms_m"] < max_rms and p["max_m"] < max_max and p["max_axis_m"][2] < max_z,
+                       f"{name}: rms {p['rms_m']:.4f} m (< {max_rms}), max {p['max_m']:.4f} m (< {max_max}), "
+                       f"max z {p['max_axis_m'][2]:.4f} m (< {max_z}), {p['samples']} of {p['expected_samples']} samples")
+
 
 def flight_options(args):
     """The trailing arguments of the flight checkers: an optional "--deploy FILE", then PHASE=RMS[:MAX[:X]]
@@ -32,3 +46,4 @@ def flight_options(args):
         parts = [float(v) for v in values.split(":")] + [float("inf")] * 2
         bounds[name] = parts[:3]
     return extra, bounds
+
