@@ -118,6 +118,9 @@ int run_launch(const std::vector<std::string>& args, const std::atomic<bool>& st
     s.restart_argv = run_arguments(p, domain, 0);
     s.restart = p.restart;
     s.max_restarts = p.max_restarts;
+    s.restart_window_s = p.restart_window_s;
+    s.restart_backoff_s = p.restart_backoff_s;
+    s.restart_backoff_max_s = p.restart_backoff_max_s;
     s.start = p.start;
     processes.push_back(std::move(s));
   }

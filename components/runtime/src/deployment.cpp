@@ -23,17 +23,22 @@ Deployment load_deployment(const config::ConfigNode& root, const ComponentRegist
   std::set<std::string> names;
   for (std::size_t i = 0; i < list.size(); ++i) {
     const config::ConfigNode p = list.at(i);
-    p.reject_unknown_keys({"file", "host", "restart", "max_restarts", "start", "realtime_priority", "cpus"});
+    p.reject_unknown_keys({"file", "host", "restart", "max_restarts", "restart_window_s", "restart_backoff_s",
+                           "restart_backoff_max_s", "start", "realtime_priority", "cpus"});
     DeployedProcess dp;
     dp.file = p.read_required<std::string>("file");
     dp.file = root.resolve_path(dp.file);
     p.read_optional("host", &dp.host);
-    std::string restart = "never";
+    std::string restart = "on-failure";
     p.read_optional("restart", &restart);
     p.check(restart == "never" || restart == "on-failure", "restart", "expected never or on-failure, got '" + restart + "'");
     dp.restart = restart == "never" ? RestartPolicy::kNever : RestartPolicy::kOnFailure;
     p.read_optional("max_restarts", &dp.max_restarts);
     p.check(dp.max_restarts >= 0, "max_restarts", "must be >= 0");
+    p.read_optional_in_range("restart_window_s", &dp.restart_window_s, 0.0, 86400.0, "s");
+    p.read_optional_in_range("restart_backoff_s", &dp.restart_backoff_s, 0.0, 60.0, "s");
+    p.read_optional_in_range("restart_backoff_max_s", &dp.restart_backoff_max_s, 0.0, 600.0, "s");
+    p.check(dp.restart_backoff_max_s >= dp.restart_backoff_s, "restart_backoff_max_s", "must be >= restart_backoff_s");
     std::string start = "immediately";
     p.read_optional("start", &start);
     p.check(start == "immediately" || start == "after_discovery", "start",

@@ -1,9 +1,12 @@
 #include "mavstack/runtime/supervisor.hpp"
 
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "mavstack/common/clock.hpp"
@@ -14,8 +17,12 @@ pid_t spawn_process(const std::string& executable, const std::vector<std::string
   std::vector<char*> cargv;
   for (const auto& a : argv) cargv.push_back(const_cast<char*>(a.c_str()));
   cargv.push_back(nullptr);
+  const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid == 0) {
+    // Killed with the spawning thread; a parent that died before this line is no longer our parent.
+    prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (getppid() != parent) _exit(127);
     if (new_group) setpgid(0, 0);
     execv(executable.c_str(), cargv.data());
     std::perror("execv");
@@ -32,7 +39,11 @@ std::string exit_text(int status) {
 
 Supervisor::Supervisor(std::vector<SupervisedProcess> processes, const SupervisorOptions& options, LogFunction log)
     : options_(options), log_(std::move(log)) {
-  for (auto& p : processes) children_.push_back(Child{std::move(p)});
+  for (auto& p : processes) {
+    Child c;
+    c.process = std::move(p);
+    children_.push_back(std::move(c));
+  }
 }
 
 void Supervisor::reported(const std::string& name) {
@@ -79,8 +90,21 @@ void Supervisor::start_late_if_ready(std::uint64_t discovery_deadline_ns) {
   late_started_ = true;
 }
 
-bool Supervisor::may_restart(const Child& child) const {
-  return child.process.restart == RestartPolicy::kOnFailure && child.restarts < child.process.max_restarts;
+bool Supervisor::may_restart(Child& child, int wait_status, std::uint64_t now_ns) const {
+  if (child.process.restart != RestartPolicy::kOnFailure) return false;
+  if (WIFEXITED(wait_status) && WEXITSTATUS(wait_status) == 2) return false;
+  const auto window_ns = static_cast<std::uint64_t>(std::max(child.process.restart_window_s, 0.0) * 1e9);
+  auto& f = child.failed_ns;
+  f.erase(std::remove_if(f.begin(), f.end(), [&](std::uint64_t t) { return now_ns - t > window_ns; }), f.end());
+  return static_cast<int>(f.size()) < child.process.max_restarts;
+}
+
+void Supervisor::start_due_restarts(std::uint64_t now_ns) {
+  for (Child& c : children_) {
+    if (c.restart_at_ns == 0 || c.done || now_ns < c.restart_at_ns) continue;
+    c.restart_at_ns = 0;
+    start(c, c.process.restart_argv.empty() ? c.process.argv : c.process.restart_argv);
+  }
 }
 
 bool Supervisor::reap(Child& c) {
@@ -92,11 +116,17 @@ bool Supervisor::reap(Child& c) {
   if (clean || stopping_) {
     c.done = true;
     write(log::Level::kInfo, what);
-  } else if (may_restart(c)) {
+  } else if (const std::uint64_t now = clock::now_ns(); may_restart(c, status, now)) {
     ++c.restarts;
-    write(log::Level::kWarn,
-          what + "; restart " + std::to_string(c.restarts) + " of " + std::to_string(c.process.max_restarts));
-    start(c, c.process.restart_argv.empty() ? c.process.argv : c.process.restart_argv);
+    c.failed_ns.push_back(now);
+    const double backoff = std::min(c.process.restart_backoff_s * std::ldexp(1.0, static_cast<int>(c.failed_ns.size()) - 1),
+                                    c.process.restart_backoff_max_s);
+    char text[64];
+    std::snprintf(text, sizeof text, " in %.3g s", backoff);
+    write(log::Level::kWarn, what + "; restart " + std::to_string(c.failed_ns.size()) + " of " +
+                                 std::to_string(c.process.max_restarts) + text);
+    c.pid = -1;
+    c.restart_at_ns = now + static_cast<std::uint64_t>(std::max(backoff, 0.0) * 1e9) + 1;
   } else {
     c.done = true;
     result_.failure = what;
@@ -122,12 +152,25 @@ SupervisorResult Supervisor::run(const std::atomic<bool>& stop) {
       stop_all(SIGTERM);
     }
     if (!late_started_ && !stopping_) start_late_if_ready(discovery_deadline_ns);
+    if (stopping_) {
+      for (Child& c : children_) {
+        if (c.restart_at_ns != 0) c.done = true;  // a pending restart is called off
+      }
+    } else {
+      start_due_restarts(clock::now_ns());
+    }
     bool reaped = false;
     for (Child& c : children_) reaped = reap(c) || reaped;
     bool all_done = true;
-    for (const Child& c : children_) all_done = all_done && (c.done || c.pid < 0);
+    for (const Child& c : children_) all_done = all_done && (c.done || (c.pid < 0 && c.restart_at_ns == 0));
     if (all_done && (late_started_ || stopping_)) break;
-    if (!reaped) clock::sleep_until_ns(clock::now_ns() + poll_ns);
+    if (!reaped) {
+      std::uint64_t wake = clock::now_ns() + poll_ns;
+      for (const Child& c : children_) {
+        if (c.restart_at_ns != 0 && !c.done) wake = std::min(wake, c.restart_at_ns);
+      }
+      clock::sleep_until_ns(wake);
+    }
   }
   return result_;
 }

@@ -16,8 +16,12 @@ enum class StartOrder {
 struct DeployedProcess {
   std::string file;            // process file (absolute or relative to the deployment file, resolved)
   std::string host{"local"};   // --host NAME starts only the processes of that host
-  RestartPolicy restart{RestartPolicy::kNever};
-  int max_restarts{3};         // on-failure: give up (and stop everything) after this many restarts
+  // on-failure by default (a crashed component comes back); the budget and backoff as SupervisedProcess's.
+  RestartPolicy restart{RestartPolicy::kOnFailure};
+  int max_restarts{3};             // within restart_window_s
+  double restart_window_s{60.0};
+  double restart_backoff_s{0.05};  // before the first restart in the window, doubled for each further one
+  double restart_backoff_max_s{2.0};
   StartOrder start{StartOrder::kImmediately};
   SchedulingKeys scheduling;    // the keys this entry overrides in the process file
   ProcessSpec spec;            // the loaded process file (realtime_priority, cpus as the deployment says)

@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <mutex>
 #include <set>
@@ -16,8 +17,9 @@
 
 namespace mavstack::runtime {
 /// Forks and runs `executable` with `argv` (argv[0] first); `new_group` puts the child in its own process
-/// group (a terminal's Ctrl-C then reaches only the parent, which forwards it). Returns the pid, -1 if fork
-/// failed; the child exits with 127 if exec fails.
+/// group (a terminal's Ctrl-C then reaches only the parent, which forwards it). The child is killed
+/// (SIGKILL) when the thread that spawned it ends, the parent killed -9 included: children never outlive
+/// their launcher. Returns the pid, -1 if fork failed; the child exits with 127 if exec fails.
 pid_t spawn_process(const std::string& executable, const std::vector<std::string>& argv, bool new_group);
 
 /// A waitpid status in words: "exited with status 1", "was killed by signal 9".
@@ -31,7 +33,13 @@ struct SupervisedProcess {
   std::vector<std::string> argv;          // first start (argv[0] first)
   std::vector<std::string> restart_argv;  // restarts; empty: argv
   RestartPolicy restart{RestartPolicy::kNever};
-  int max_restarts{3};  // on-failure: give up (and stop everything) after this many restarts
+  // on-failure: at most max_restarts restarts within restart_window_s (older ones no longer count: the
+  // budget recovers), else the deployment fails. The k-th restart in the window waits
+  // min(restart_backoff_s 2^(k-1), restart_backoff_max_s) after the failure.
+  int max_restarts{3};
+  double restart_window_s{60.0};
+  double restart_backoff_s{0.05};
+  double restart_backoff_max_s{2.0};
   StartOrder start{StartOrder::kImmediately};
 };
 
@@ -50,11 +58,13 @@ struct SupervisorResult {
 /// Starts, watches, restarts and stops a set of processes.
 ///   start:   the immediate processes at once, the after-discovery ones once every running immediate
 ///            process has reported (reported()) or discovery_timeout_s has passed;
-///   restart: a process that did not exit with status 0 is started again (restart_argv) if its policy is
-///            on-failure and it has restarts left; otherwise the deployment fails: SIGTERM to the others;
+///   restart: a process that did not exit with status 0 is started again (restart_argv), after its backoff,
+///            if its policy is on-failure, it has restarts left in its window and it did not exit with
+///            status 2 (a configuration error: starting it again would fail the same way); otherwise the
+///            deployment fails: SIGTERM to the others;
 ///   stop:    on `stop`, SIGTERM to every running process; run() returns once all have ended.
 /// Every event is one line to the log function: "[info] process 'a' [...] exited with status 0",
-/// "[warn] ...; restart 1 of 3", "[error] ...; stopping the deployment".
+/// "[warn] ...; restart 1 of 3 in 0.05 s", "[error] ...; stopping the deployment".
 class Supervisor {
  public:
   using LogFunction = std::function<void(log::Level level, const std::string& text)>;
@@ -77,15 +87,18 @@ class Supervisor {
   struct Child {
     SupervisedProcess process;
     pid_t pid{-1};  // -1: not started (yet)
-    int restarts{0};
+    int restarts{0};                      // in all
+    std::vector<std::uint64_t> failed_ns;  // failures that led to a restart, within the window
+    std::uint64_t restart_at_ns{0};       // a restart is pending (pid -1) until then; 0: none
     bool done{false};
   };
   void start(Child& child, const std::vector<std::string>& argv);
   void start_late_if_ready(std::uint64_t discovery_deadline_ns);
   // Reaps `child` if it ended; true if it did.
   bool reap(Child& child);
-  // Whether a failed child is started again: the policy (a place for backoff or budgets).
-  bool may_restart(const Child& child) const;
+  // Whether a failed child is started again (policy, exit status, budget in the window at now_ns).
+  bool may_restart(Child& child, int wait_status, std::uint64_t now_ns) const;
+  void start_due_restarts(std::uint64_t now_ns);
   void stop_all(int signal);
   void write(log::Level level, const std::string& text) const;
 
