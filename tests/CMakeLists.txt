@@ -278,6 +278,17 @@ add_test(NAME fly_realtime_composed_fifo
           ${CMAKE_CURRENT_SOURCE_DIR}/flight/realtime_fifo_hover.yaml 109
           --deploy ${MAVSTACK_SOURCE_DIR}/deploy/deployments/sim_composed_fifo.yaml takeoff=0.1:0.3 hover=0.1:0.3)
 set_tests_properties(fly_realtime_composed_fifo PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+# Crashed components (issue 20): each flight component killed -9 at hover and in the middle of the diagonal
+# of a real-time flight; mav launch respawns it and the vehicle keeps tracking (tests/flight/check_kill.py).
+set(kill_domain 177)
+foreach(component estimator position_controller rate_controller allocator trajectory_service)
+  add_test(NAME fly_realtime_kill_${component}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/flight/check_kill.py ${mav}
+            ${CMAKE_CURRENT_SOURCE_DIR}/flight/realtime_kill.yaml ${kill_domain} ${CMAKE_CURRENT_BINARY_DIR}/kill_${component}
+            ${component})
+  set_tests_properties(fly_realtime_kill_${component} PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+  math(EXPR kill_domain "${kill_domain} + 1")
+endforeach()
 add_subdirectory(recorder)
 
 # Parameter identification from a recording (MCAP of the simulated excitation) equals the in-process run.

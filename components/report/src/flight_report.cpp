@@ -12,6 +12,11 @@
 namespace mavstack::report {
 namespace {
 constexpr char kTruthTopic[] = "mavstack/ground_truth";
+// A periodic topic is silent when two consecutive stamps are further apart than this many periods, and at
+// least kMinOutageS (a 1 kHz topic descheduled for a few ms is not an outage).
+constexpr double kOutagePeriods = 10.0;
+constexpr double kMinOutageS = 0.05;
+constexpr std::uint64_t kRestartDrop = 64;  // sequence numbers
 
 double rate_over(std::uint64_t count, std::uint64_t first_ns, std::uint64_t last_ns) {
   return count >= 2 && last_ns > first_ns
@@ -44,32 +49,59 @@ TopicReport topic_report(const Stream& stream, const NominalRates& nominal_hz) {
   if (stream.messages.empty()) return t;
   std::uint64_t first_log = std::numeric_limits<std::uint64_t>::max(), last_log = 0;
   t.first_stamp_ns = std::numeric_limits<std::uint64_t>::max();
-  std::vector<std::uint64_t> seqs;
-  seqs.reserve(stream.messages.size());
   for (const MessageMeta& m : stream.messages) {
     t.first_stamp_ns = std::min(t.first_stamp_ns, m.stamp_ns);
     t.last_stamp_ns = std::max(t.last_stamp_ns, m.stamp_ns);
     first_log = std::min(first_log, m.log_time_ns);
     last_log = std::max(last_log, m.log_time_ns);
-    if (m.seq != 0) seqs.push_back(m.seq);
   }
   t.rate_hz = rate_over(t.count, t.first_stamp_ns, t.last_stamp_ns);
   t.rate_ratio = t.nominal_hz > 0.0 ? t.rate_hz / t.nominal_hz : 0.0;
   t.wall_rate_hz = rate_over(t.count, first_log, last_log);
-  t.numbered = !seqs.empty();
+  if (t.nominal_hz > 0.0) {
+    // Silences: a writer gone (a killed component until its respawn) or a stalled one.
+    std::vector<std::uint64_t> stamps;
+    stamps.reserve(stream.messages.size());
+    for (const MessageMeta& m : stream.messages) stamps.push_back(m.stamp_ns);
+    std::sort(stamps.begin(), stamps.end());
+    const auto min_gap = static_cast<std::uint64_t>(std::max(kOutagePeriods / t.nominal_hz, kMinOutageS) * 1e9);
+    for (std::size_t i = 1; i < stamps.size(); ++i) {
+      if (stamps[i] - stamps[i - 1] > min_gap) t.outages.emplace_back(stamps[i - 1], stamps[i]);
+    }
+  }
+  // One life per start of the writer: in receive order, a respawned writer numbers from 1 again (its first
+  // samples may be missed while it is discovered): a drop by more than any reordering on the way. The
+  // numbers are analysed per life, sorted and distinct (reordering is no loss).
+  std::vector<const MessageMeta*> order;
+  for (const MessageMeta& m : stream.messages) {
+    if (m.seq != 0) order.push_back(&m);
+  }
+  t.numbered = !order.empty();
   if (!t.numbered) return t;
-  // Sorted distinct numbers: reordering on the way to the recorder is no loss.
-  std::sort(seqs.begin(), seqs.end());
-  const auto distinct_end = std::unique(seqs.begin(), seqs.end());
-  t.duplicates = static_cast<std::uint64_t>(seqs.end() - distinct_end);
-  seqs.erase(distinct_end, seqs.end());
-  t.first_seq = seqs.front();
-  t.last_seq = seqs.back();
-  t.missing_before_first = t.first_seq - 1;
-  for (std::size_t i = 1; i < seqs.size(); ++i) {
-    if (seqs[i] > seqs[i - 1] + 1) {
-      ++t.seq_gaps;
-      t.lost_in_gaps += seqs[i] - seqs[i - 1] - 1;
+  std::stable_sort(order.begin(), order.end(),
+                   [](const MessageMeta* a, const MessageMeta* b) { return a->log_time_ns < b->log_time_ns; });
+  std::vector<std::vector<std::uint64_t>> lives(1);
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    if (i > 0 && order[i]->seq + kRestartDrop < order[i - 1]->seq) lives.emplace_back();
+    lives.back().push_back(order[i]->seq);
+  }
+  t.writer_restarts = lives.size() - 1;
+  for (std::size_t l = 0; l < lives.size(); ++l) {
+    std::vector<std::uint64_t>& seqs = lives[l];
+    std::sort(seqs.begin(), seqs.end());
+    const auto distinct_end = std::unique(seqs.begin(), seqs.end());
+    t.duplicates += static_cast<std::uint64_t>(seqs.end() - distinct_end);
+    seqs.erase(distinct_end, seqs.end());
+    if (l == 0) {
+      t.first_seq = seqs.front();
+      t.missing_before_first = t.first_seq - 1;
+    }
+    t.last_seq = seqs.back();
+    for (std::size_t i = 1; i < seqs.size(); ++i) {
+      if (seqs[i] > seqs[i - 1] + 1) {
+        ++t.seq_gaps;
+        t.lost_in_gaps += seqs[i] - seqs[i - 1] - 1;
+      }
     }
   }
   return t;

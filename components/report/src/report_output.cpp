@@ -55,7 +55,12 @@ void topic_json(JsonWriter& w, const TopicReport& t) {
   w.key("wall_rate_hz").number(t.wall_rate_hz, kNumber).key("numbered").boolean(t.numbered);
   w.key("first_seq").integer(t.first_seq).key("last_seq").integer(t.last_seq);
   w.key("missing_before_first").integer(t.missing_before_first).key("seq_gaps").integer(t.seq_gaps);
-  w.key("lost_in_gaps").integer(t.lost_in_gaps).key("duplicates").integer(t.duplicates).end_object();
+  w.key("lost_in_gaps").integer(t.lost_in_gaps).key("duplicates").integer(t.duplicates);
+  w.key("writer_restarts").integer(t.writer_restarts).key("outages").begin_array();
+  for (const auto& [from, to] : t.outages) {
+    w.begin_array().number(seconds(from), kNumber).number(seconds(to), kNumber).end_array();
+  }
+  w.end_array().end_object();
 }
 
 void latency_json(JsonWriter& w, const LatencyReport& l) {

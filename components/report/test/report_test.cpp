@@ -287,6 +287,37 @@ TEST(FlightReport, FinalStatusCountersListRejections) {
 // Dropped sequence numbers: missing before the first (late start) apart from gaps in the middle; the
 // rate counts the messages over their stamp span, the wall rate over their receive times. Status rates
 // are per component, its sequence numbers per process (one writer).
+// A writer killed and respawned (issue 20): the 1 kHz imu stops at 2.000 s, the new writer's first sample
+// recorded is its number 40 at 2.300 s (the first ones missed while it was discovered). The silence is one
+// outage [2.000 s, 2.300 s], the numbers' drop one writer restart; each life's numbers are analysed on
+// their own (no duplicates, no gaps), and a 30 ms stall (under 10 periods and 50 ms) is no outage.
+TEST(FlightReport, ARespawnedWriterIsOneRestartAndOneOutage) {
+  SyntheticRecording rec(temp_path("respawn.mcap"));
+  std::uint64_t log_ns = 7 * kSecond;
+  auto imu_at = [&](std::uint64_t stamp_ns, std::uint64_t seq) {
+    msg::ImuSample imu;
+    imu.header(header(stamp_ns, stamp_ns, seq));
+    log_ns += kMs;
+    rec.write("mavstack/imu", imu, log_ns, log_ns);
+  };
+  for (std::uint64_t k = 1; k <= 2000; ++k) {
+    if (k <= 1000 || k > 1030) imu_at(k * kMs, k);  // k 1001..1030: a 30 ms stall
+  }
+  for (std::uint64_t k = 40; k <= 500; ++k) imu_at(2300 * kMs + (k - 40) * kMs, k);
+  const FlightReport r = analyze(rec.load(), kNominal);
+  ASSERT_EQ(r.topics.size(), 1u);
+  const TopicReport& imu = r.topics[0];
+  EXPECT_EQ(imu.writer_restarts, 1u);
+  ASSERT_EQ(imu.outages.size(), 1u);
+  EXPECT_EQ(imu.outages[0].first, 2000 * kMs);
+  EXPECT_EQ(imu.outages[0].second, 2300 * kMs);
+  EXPECT_EQ(imu.duplicates, 0u);
+  EXPECT_EQ(imu.seq_gaps, 1u);  // the stall's 30 numbers
+  EXPECT_EQ(imu.lost_in_gaps, 30u);
+  EXPECT_EQ(imu.first_seq, 1u);
+  EXPECT_EQ(imu.last_seq, 500u);
+}
+
 TEST(FlightReport, SequenceGapsAndRatesAreExact) {
   SyntheticRecording rec(temp_path("gaps.mcap"));
   const std::vector<std::uint64_t> dropped = {20, 21, 22, 50};

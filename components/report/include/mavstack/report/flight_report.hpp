@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mavstack/common/error_stats.hpp"
@@ -44,6 +45,9 @@ struct TopicReport {
   std::uint64_t seq_gaps{0};              // jumps in the sorted, distinct sequence numbers
   std::uint64_t lost_in_gaps{0};          // numbers missing inside those jumps
   std::uint64_t duplicates{0};            // repeated sequence numbers
+  std::uint64_t writer_restarts{0};       // the numbers started again (a respawned writer): fell by over 64
+  // Periodic topics: [last stamp before, first stamp after] each silence longer than 10 periods and 50 ms.
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> outages;
 };
 
 /// One hop of the control chain (or end to end): publish time of the later message minus that of the
