@@ -289,6 +289,21 @@ foreach(component estimator position_controller rate_controller allocator trajec
   set_tests_properties(fly_realtime_kill_${component} PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
   math(EXPR kill_domain "${kill_domain} + 1")
 endforeach()
+# Sensor faults (issue 20): a pose dropout, an IMU spike, pose outliers and late poses, each against the
+# clean flight of the same seed (tests/flight/check_sensor_faults.py).
+add_test(NAME fly_sensor_clean
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/flight/check_sensor_faults.py ${mav} --clean
+          ${CMAKE_CURRENT_SOURCE_DIR}/flight/sensor_clean.yaml 182 ${CMAKE_CURRENT_BINARY_DIR}/sensor_clean)
+set_tests_properties(fly_sensor_clean PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE FIXTURES_SETUP sensor_clean)
+set(sensor_domain 183)
+foreach(kind dropout spike outliers late)
+  add_test(NAME fly_sensor_${kind}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/flight/check_sensor_faults.py ${mav} ${kind}
+            ${CMAKE_CURRENT_SOURCE_DIR}/flight/sensor_${kind}.yaml ${sensor_domain}
+            ${CMAKE_CURRENT_BINARY_DIR}/sensor_${kind} ${CMAKE_CURRENT_BINARY_DIR}/sensor_clean)
+  set_tests_properties(fly_sensor_${kind} PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE FIXTURES_REQUIRED sensor_clean)
+  math(EXPR sensor_domain "${sensor_domain} + 1")
+endforeach()
 add_subdirectory(recorder)
 
 # Parameter identification from a recording (MCAP of the simulated excitation) equals the in-process run.

@@ -40,3 +40,7 @@ faults:                          # each list optional, times in simulated second
   rotor_loss: []                 # [{time (s), rotor_index (0-based), thrust_fraction (0..1, default 0)}]
   pose_dropout: []               # [{start (s), duration (s)}]: no pose valid in [start, start + duration)
   imu_spike: []                  # [{time (s), gyro: [x, y, z] (rad/s), accel: [x, y, z] (m/s^2)}], added once
+  pose_outliers:                 # a random fraction of the poses off by min..max m in a random direction
+    fraction: 0.0                # 0..1; 0: none
+    min: 0.3                     # (m)
+    max: 1.0                     # (m)

@@ -26,6 +26,7 @@ enum NoiseSource : std::uint64_t {
   kAccelBias = 4,
   kPosePosition = 5,
   kPoseAttitude = 6,
+  kPoseOutlier = 7,
 };
 
 void require(bool condition, const std::string& what) {
@@ -104,7 +105,9 @@ Plant::Plant(PlantModel model, const SimConfig& config)
       accel_noise_rng_(make_noise_generator(config.seed, kAccelNoise)),
       accel_bias_rng_(make_noise_generator(config.seed, kAccelBias)),
       pose_position_rng_(make_noise_generator(config.seed, kPosePosition)),
-      pose_attitude_rng_(make_noise_generator(config.seed, kPoseAttitude)) {
+      pose_attitude_rng_(make_noise_generator(config.seed, kPoseAttitude)),
+      pose_outlier_rng_(make_noise_generator(config.seed, kPoseOutlier)),
+      pose_outliers_(config.faults.pose_outliers) {
   require(config.substeps >= 1 && config.step_s > 0.0, "integration step and substeps must be > 0");
   step_ns_ = static_cast<std::uint64_t>(std::llround(config.step_s * kNsPerS));
   substep_ns_ = sim::substep_ns(config);
@@ -407,6 +410,19 @@ void Plant::sample_pose() {
   m.stamp_ns = time_ns_;
   m.delivered_ns = time_ns_ + pose_latency_ns_;
   m.p_W = state_.body.p_W + position_sigma_ * normal3(pose_position_rng_, pose_position_);
+  if (pose_outliers_.fraction > 0.0) {
+    // Four draws per pose whether or not it is an outlier: which poses are outliers does not depend on
+    // their sizes. Direction uniform on the sphere.
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const double pick = unit(pose_outlier_rng_), size = unit(pose_outlier_rng_);
+    const double azimuth = 2.0 * kPi * unit(pose_outlier_rng_), elevation = std::asin(2.0 * unit(pose_outlier_rng_) - 1.0);
+    if (pick < pose_outliers_.fraction) {
+      const double d = pose_outliers_.min_m + size * (pose_outliers_.max_m - pose_outliers_.min_m);
+      m.p_W += d * Eigen::Vector3d(std::cos(elevation) * std::cos(azimuth), std::cos(elevation) * std::sin(azimuth),
+                                   std::sin(elevation));
+      ++status_.pose_outliers;
+    }
+  }
   // Attitude noise: a small rotation in B, each axis N(0, sigma^2).
   const Eigen::Vector3d delta_B = attitude_sigma_rad_ * normal3(pose_attitude_rng_, pose_attitude_);
   const double angle = delta_B.norm();

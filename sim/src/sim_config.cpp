@@ -154,7 +154,15 @@ void for_each_in(const ConfigNode& node, const std::string& key, Read read) {
 }
 
 void read_faults(const ConfigNode& node, FaultSchedule* f) {
-  node.reject_unknown_keys({"rotor_loss", "pose_dropout", "imu_spike"});
+  node.reject_unknown_keys({"rotor_loss", "pose_dropout", "imu_spike", "pose_outliers"});
+  if (node.has("pose_outliers")) {
+    const ConfigNode o = node.child("pose_outliers");
+    o.reject_unknown_keys({"fraction", "min", "max"});
+    o.read_optional_in_range("fraction", &f->pose_outliers.fraction, 0.0, 1.0, "");
+    o.read_optional_in_range("min", &f->pose_outliers.min_m, 0.0, 100.0, "m");
+    o.read_optional_in_range("max", &f->pose_outliers.max_m, 0.0, 100.0, "m");
+    o.check(f->pose_outliers.min_m <= f->pose_outliers.max_m, "max", "must be >= min");
+  }
   for_each_in(node, "rotor_loss", [f](const ConfigNode& item) {
     item.reject_unknown_keys({"time", "rotor_index", "thrust_fraction"});
     RotorLossFault fault;

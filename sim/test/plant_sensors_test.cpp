@@ -123,6 +123,37 @@ TEST(PlantSensors, PoseNoiseMatchesSigma) {
                   "attitude (deg)");
 }
 
+// Pose outliers: with fraction f of 20,000 poses the count is binomial (5 sigma bound); each outlier is off
+// by a distance in [min, max] (beyond the 1 cm noise by far), the others are the ordinary noise; the plant
+// counts them. Fraction 0 gives none.
+TEST(PlantSensors, PoseOutliersHaveTheirFractionAndSizes) {
+  constexpr int kSamples = 20000;
+  const PlantModel model = test::firefly_model();
+  for (const double fraction : {0.0, 0.01, 0.2}) {
+    SimConfig config;
+    config.faults.pose_outliers = {fraction, 0.3, 1.0};
+    Plant plant(model, config);
+    const RigidBodyState truth = plant.state().body;  // landed
+    int count = 0, outliers = 0;
+    StepOutputs out;
+    while (count < kSamples) {
+      plant.step(10 * kMs, test::uniform_command(0.0, false), &out);
+      for (const PoseMeasurement& m : out.pose) {
+        ++count;
+        const double d = (m.p_W - truth.p_W).norm();
+        if (d > 0.2) {
+          ++outliers;
+          EXPECT_GE(d, 0.3 - 0.1) << fraction;  // the noise (1 cm per axis) moves it a little
+          EXPECT_LE(d, 1.0 + 0.1) << fraction;
+        }
+      }
+    }
+    const double n = count, expected = fraction * n;
+    EXPECT_NEAR(outliers, expected, 5.0 * std::sqrt(n * fraction * (1.0 - fraction)) + 0.5) << fraction;
+    EXPECT_EQ(plant.status().pose_outliers, static_cast<std::uint64_t>(outliers)) << fraction;
+  }
+}
+
 // A pose is stamped when it was valid and delivered `latency` later, holding the pose of its stamp.
 TEST(PlantSensors, PoseLatencyDelaysDeliveryNotStamp) {
   const PlantModel model = test::firefly_model();

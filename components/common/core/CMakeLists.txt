@@ -10,7 +10,8 @@ target_compile_definitions(mavstack_common PRIVATE MAVSTACK_LIBDIR_TO_DATADIR="$
 
 if(MAVSTACK_BUILD_TESTS)
   add_executable(common_test test/common_test.cpp test/latency_histogram_test.cpp test/scheduling_test.cpp
-    test/error_stats_test.cpp test/json_writer_test.cpp test/paths_test.cpp test/sample_gate_test.cpp)
+    test/error_stats_test.cpp test/json_writer_test.cpp test/paths_test.cpp test/sample_gate_test.cpp
+    test/imu_spike_filter_test.cpp)
   target_link_libraries(common_test PRIVATE mavstack::common GTest::gtest_main)
   gtest_discover_tests(common_test)
 endif()

@@ -82,6 +82,7 @@ class EstimationNode : public runtime::Component {
                   {"poses_outliers", s.poses_outliers}, {"poses_too_old", s.poses_too_old},
                   {"poses_future", s.poses_future},     {"poses_invalid", s.poses_invalid},
                   {"poses_duplicate", s.poses_duplicate}, {"poses_reordered", s.poses_reordered},
+                  {"imu_spike_rejected", s.imu_spikes},
                   {"reinitializations", s.reinitializations}, {"resets", s.resets},
                   {"poses_dropped", poses_dropped_}};
     append_gate_counters("imu", s.imu_gate, &h.counters);

@@ -1,5 +1,7 @@
 #include "mavstack/estimation/ekf.hpp"
 
+#include "mavstack/common/imu_spike_filter.hpp"
+
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <array>
@@ -157,14 +159,14 @@ class Filter final : public PoseImuEkf::Impl {
     reset_pending_ = true;
   }
 
-  const StateEstimate& add_imu(const ImuInput& imu) override {
-    last_verdict_ = imu_gate_.check(imu.stamp_ns, imu.seq, finite(imu));
+  const StateEstimate& add_imu(const ImuInput& raw) override {
+    last_verdict_ = imu_gate_.check(raw.stamp_ns, raw.seq, finite(raw));
     if (last_verdict_ == SampleVerdict::kNewTimeline) {
       ++stats_.timeline_restarts;  // the plant's clock restarted: nothing buffered belongs to the new one
       start_over();
       clear_history();
       reset_pending_ = true;
-    } else if (mavstack::accepted(last_verdict_) && count_ > 0 && imu.stamp_ns <= latest().imu.stamp_ns) {
+    } else if (mavstack::accepted(last_verdict_) && count_ > 0 && raw.stamp_ns <= latest().imu.stamp_ns) {
       last_verdict_ = imu_gate_.reject(SampleVerdict::kReordered);  // the gate's invariant, kept explicit
     }
     stats_.imu_gate = imu_gate_.counters();
@@ -173,6 +175,10 @@ class Filter final : public PoseImuEkf::Impl {
       return estimate_;
     }
     ++stats_.imu_samples;
+    // A spike (one glitched sample) is flown as the previous sample: propagated through, it would leave
+    // an attitude and velocity error the poses take seconds to pull back.
+    ImuInput imu = raw;
+    if (spike_filter_.filter(&imu.w_B, &imu.f_B)) stats_.imu_spikes = spike_filter_.spikes();
     if (!initialized_) {
       Entry& e = push();
       e.imu = imu;
@@ -538,6 +544,7 @@ class Filter final : public PoseImuEkf::Impl {
     start_ = 0;
     count_ = 0;
     imu_gate_.reset();
+    spike_filter_.reset();
   }
 
   // ---- initialization from the first poses (Sec. II-A); stationary gyro bias ----
@@ -719,6 +726,7 @@ class Filter final : public PoseImuEkf::Impl {
   Quaterniond q_BS0_;
 
   SampleGate imu_gate_;
+  ImuSpikeFilter spike_filter_;
   SampleVerdict last_verdict_{SampleVerdict::kAccepted};
   std::vector<Entry> ring_;  // sized once in the constructor
   std::size_t start_{0}, count_{0};

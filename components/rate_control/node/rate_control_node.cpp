@@ -7,6 +7,8 @@
 #include <mutex>
 #include <optional>
 
+#include "mavstack/common/eigen_arrays.hpp"
+#include "mavstack/common/imu_spike_filter.hpp"
 #include "mavstack/common/sample_gate.hpp"
 #include "mavstack/config/config_node.hpp"
 #include "mavstack/dds/endpoint.hpp"
@@ -70,6 +72,7 @@ class RateControlNode : public runtime::Component {
     std::lock_guard<std::mutex> lock(mutex_);
     append_gate_counters("imu", imu_gate_.counters(), &h.counters);
     h.counters.emplace_back("imu_dropped", imu_dropped_);
+    h.counters.emplace_back("imu_spike_rejected", spike_filter_.spikes());
     append_gate_counters("vehicle_state", state_gate_.counters(), &h.counters);
     append_gate_counters("rate_thrust_command", command_gate_.counters(), &h.counters);
     if (fallbacks_.load() > 0) {
@@ -99,6 +102,23 @@ class RateControlNode : public runtime::Component {
         imu_gate_.check(stamp, imu.header().seq(), all_finite(imu.gyro_B(), imu.accel_B()), resent);
     if (!accepted(v) && v != SampleVerdict::kRepeat) return;  // not flown; the next sample is
     if (v == SampleVerdict::kNewTimeline) start_over_locked();
+    // A spike is flown as the previous sample (mavstack/common/imu_spike_filter.hpp): one glitched gyro
+    // sample would otherwise command a full-authority angular acceleration for a step. A re-sent step is
+    // flown as it was the first time.
+    if (v != SampleVerdict::kRepeat || filtered_.header().stamp_ns() != stamp) {
+      filtered_ = imu;
+      Eigen::Vector3d gyro = to_eigen(imu.gyro_B()), accel = to_eigen(imu.accel_B());
+      if (spike_filter_.filter(&gyro, &accel)) {
+        for (int i = 0; i < 3; ++i) {
+          filtered_.gyro_B()[static_cast<std::size_t>(i)] = gyro[i];
+          filtered_.accel_B()[static_cast<std::size_t>(i)] = accel[i];
+        }
+      }
+    }
+    on_filtered_imu_locked(filtered_, stamp);
+  }
+
+  void on_filtered_imu_locked(const msg::ImuSample& imu, std::uint64_t stamp) {
     if (trigger_ == RateTrigger::kImu) return compute_locked(imu);
     // A re-send of a step whose first send was lost is that step's sample too.
     if (next_imu_ == 0 || recent_imu_[(next_imu_ - 1) % recent_imu_.size()].header().stamp_ns() != stamp) {
@@ -135,6 +155,7 @@ class RateControlNode : public runtime::Component {
   // follow on their own samples.
   void start_over_locked() {
     next_imu_ = 0;
+    spike_filter_.reset();
     answers_.reset();
     command_ = StampedRateCommand{};
     terms_ = EstimatorTerms{};
@@ -165,6 +186,8 @@ class RateControlNode : public runtime::Component {
   std::size_t next_imu_{0};
   std::uint64_t imu_dropped_{0};  // overwritten in recent_imu_ before being answered
   SampleGate imu_gate_, state_gate_, command_gate_;
+  ImuSpikeFilter spike_filter_;
+  msg::ImuSample filtered_;  // the last sample as flown
   std::atomic<std::uint64_t> updates_{0}, fallbacks_{0};
   dds::Writer<msg::AngularAccelThrust> output_writer_;
   runtime::StepResponder<msg::AngularAccelThrust> answers_;  // guarded by mutex_

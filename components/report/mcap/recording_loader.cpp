@@ -122,7 +122,7 @@ Recording load_recording(const std::string& path) {
       if (const auto* v = decoder->as<msg::VehicleState>()) {
         const auto& cov = v->covariance_diag();
         rec.state.push_back({h.stamp_ns(), to_eigen(v->p_W()), Eigen::Vector3d(cov[0], cov[1], cov[2]),
-                             (v->status_flags() & msg::STATE_OK) != 0u});
+                             (v->status_flags() & msg::STATE_OK) != 0u, (v->status_flags() & msg::STATE_DEGRADED) != 0u});
       }
     } else if (m.topic == "mavstack/flight_phase") {
       if (const auto* f = decoder->as<msg::FlightPhase>()) {

@@ -222,6 +222,27 @@ FlightReport analyze(const Recording& rec, const NominalRates& nominal_hz) {
     r.phases[static_cast<std::size_t>(i)].estimate.add(s.stamp_ns, e);
     r.overall.estimate.add(s.stamp_ns, e);
   }
+  // Dead reckoning: where it began and ended, how far off it got, and how the estimate came back.
+  std::vector<std::pair<std::uint64_t, Eigen::Vector3d>> errors;  // per state with a truth sample
+  for (const StateSample& s : rec.state) {
+    const auto t = truth_at.find(s.stamp_ns);
+    if (t != truth_at.end()) errors.emplace_back(s.stamp_ns, s.p_W - rec.truth[t->second].p_W);
+  }
+  for (std::size_t i = 0; i < rec.state.size(); ++i) {
+    if (!rec.state[i].degraded || (i > 0 && rec.state[i - 1].degraded)) continue;
+    std::size_t j = i;
+    while (j + 1 < rec.state.size() && rec.state[j + 1].degraded) ++j;
+    DegradedInterval d{rec.state[i].stamp_ns, rec.state[j].stamp_ns, 0.0, 0.0};
+    for (std::size_t k = 0; k < errors.size(); ++k) {
+      const std::uint64_t t = errors[k].first;
+      if (t <= d.to_ns) d.error_at_end_m = errors[k].second.norm();
+      if (k > 0 && t > d.to_ns && t <= d.to_ns + 1'000'000'000ULL) {
+        d.jump_after_m = std::max(d.jump_after_m, (errors[k].second - errors[k - 1].second).norm());
+      }
+    }
+    r.estimator.degraded.push_back(d);
+    i = j;
+  }
   if (r.estimator.samples > 0) {
     const double n = static_cast<double>(r.estimator.samples);
     r.estimator.within_3sigma = Eigen::Vector3d(within[0] / n, within[1] / n, within[2] / n);

@@ -182,7 +182,13 @@ std::string to_json(const FlightReport& r, const std::vector<std::string>& plots
   phase_json(w, r.overall);
   w.line_break("  ").key("estimator").begin_object().key("samples").integer(e.samples).key("within_3sigma");
   vec(w, e.within_3sigma);
-  w.key("within_3sigma_all").number(e.within_3sigma_all, kNumber).end_object();
+  w.key("within_3sigma_all").number(e.within_3sigma_all, kNumber).key("degraded");
+  list(w, e.degraded, [](JsonWriter& o, const DegradedInterval& d) {
+    o.begin_object().key("from_s").number(seconds(d.from_ns), kNumber).key("to_s").number(seconds(d.to_ns), kNumber);
+    o.key("error_at_end_m").number(d.error_at_end_m, kNumber).key("jump_after_m").number(d.jump_after_m, kNumber);
+    o.end_object();
+  });
+  w.end_object();
   w.line_break("  ").key("topics");
   list(w, r.topics, topic_json);
   w.line_break("  ").key("latency_us");

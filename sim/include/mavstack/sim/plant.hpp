@@ -93,6 +93,7 @@ struct PlantStatus {
   std::uint64_t invalid_commands{0};  // commands with a non-finite entry
   std::uint64_t pose_dropped{0};      // pose samples suppressed by a dropout fault
   std::uint64_t imu_spikes{0};
+  std::uint64_t pose_outliers{0};     // poses moved by the pose_outliers fault
   std::uint64_t takeoffs{0};
   std::uint64_t touchdowns{0};
 };
@@ -207,7 +208,8 @@ class Plant {
   int pose_dropouts_active_{0};                 // overlapping dropouts nest
   std::deque<PoseMeasurement> pose_in_flight_;  // waiting out the latency
   std::mt19937_64 gyro_noise_rng_, gyro_bias_rng_, accel_noise_rng_, accel_bias_rng_;
-  std::mt19937_64 pose_position_rng_, pose_attitude_rng_;
+  std::mt19937_64 pose_position_rng_, pose_attitude_rng_, pose_outlier_rng_;
+  PoseOutlierFault pose_outliers_;
   std::normal_distribution<double> gyro_noise_, gyro_bias_, accel_noise_, accel_bias_;
   std::normal_distribution<double> pose_position_, pose_attitude_;
 

@@ -70,10 +70,19 @@ struct ImuSpikeFault {
   Eigen::Vector3d accel_B{Eigen::Vector3d::Zero()};  // m/s^2
 };
 
+// A fraction of the poses, drawn at random, is off by a distance in [min_m, max_m] in a random direction
+// (a motion-capture marker swap or reflection).
+struct PoseOutlierFault {
+  double fraction{0.0};  // in [0, 1]; 0: none
+  double min_m{0.3};
+  double max_m{1.0};
+};
+
 struct FaultSchedule {
   std::vector<RotorLossFault> rotor_losses;
   std::vector<PoseDropoutFault> pose_dropouts;
   std::vector<ImuSpikeFault> imu_spikes;
+  PoseOutlierFault pose_outliers;
 };
 
 struct SimConfig {

@@ -84,6 +84,7 @@ struct EkfStatistics {
   std::uint64_t imu_rejected{0};  // all of imu_gate.rejected(): duplicate, reordered, far future, non-finite
   SampleGateCounters imu_gate;    // the IMU stream's checks (mavstack/common/sample_gate.hpp)
   std::uint64_t imu_gaps{0};      // steps longer than max_imu_gap_s (propagated anyway)
+  std::uint64_t imu_spikes{0};    // samples replaced by the previous one (mavstack/common/imu_spike_filter.hpp)
   std::uint64_t poses_fused{0};
   std::uint64_t poses_delayed{0};  // fused in the past with re-propagation
   std::uint64_t poses_outliers{0};

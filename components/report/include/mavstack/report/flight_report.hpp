@@ -25,10 +25,18 @@ struct PhaseReport {
 };
 
 /// Fraction of STATE_OK samples whose estimate lies within 3 sigma of the truth.
+/// A stretch of dead reckoning (STATE_DEGRADED on consecutive states, e.g. a pose dropout).
+struct DegradedInterval {
+  std::uint64_t from_ns{0}, to_ns{0};  // first and last degraded state
+  double error_at_end_m{0.0};          // |estimate - truth| at the last degraded state
+  double jump_after_m{0.0};  // largest change of the estimate error between consecutive states in the 1 s after
+};
+
 struct EstimatorReport {
   std::uint64_t samples{0};
   Eigen::Vector3d within_3sigma{Eigen::Vector3d::Zero()};  // per axis, in [0, 1]
   double within_3sigma_all{0.0};                           // all three axes at once
+  std::vector<DegradedInterval> degraded;
 };
 
 struct TopicReport {

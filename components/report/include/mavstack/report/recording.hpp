@@ -47,6 +47,7 @@ struct StateSample {
   Eigen::Vector3d p_W{Eigen::Vector3d::Zero()};      // estimated position (m)
   Eigen::Vector3d var_p_W{Eigen::Vector3d::Zero()};  // covariance_diag[0..2] (m^2)
   bool ok{false};                                    // STATE_OK set
+  bool degraded{false};                              // STATE_DEGRADED set: dead reckoning
 };
 
 /// One scenario phase (FlightPhase): samples with stamp in [start_ns, end_ns) belong to it.
