@@ -1,0 +1,13 @@
+# Rotor fault detection and isolation (issue #20): pure core; the DDS node comes later.
+add_library(mavstack_fault_detection src/rotor_fdi.cpp)
+add_library(mavstack::fault_detection ALIAS mavstack_fault_detection)
+target_include_directories(mavstack_fault_detection PUBLIC include)
+target_link_libraries(mavstack_fault_detection PUBLIC Eigen3::Eigen mavstack::allocation)
+
+if(MAVSTACK_BUILD_TESTS)
+  # The thrust-loss cases run the real plant model (mavstack::sim) on the shipped vehicle files.
+  add_executable(fault_detection_test test/rotor_fdi_test.cpp)
+  target_link_libraries(fault_detection_test
+    PRIVATE mavstack::fault_detection mavstack::sim mavstack::config mavstack::common GTest::gtest_main)
+  gtest_discover_tests(fault_detection_test)
+endif()
