@@ -6,7 +6,7 @@ target_link_libraries(mavstack_fault_detection PUBLIC Eigen3::Eigen mavstack::al
 
 if(MAVSTACK_BUILD_TESTS)
   # The thrust-loss cases run the real plant model (mavstack::sim) on the shipped vehicle files.
-  add_executable(fault_detection_test test/rotor_fdi_test.cpp)
+  add_executable(fault_detection_test test/rotor_fdi_test.cpp test/allocation_counter.cpp)
   target_link_libraries(fault_detection_test
     PRIVATE mavstack::fault_detection mavstack::sim mavstack::config mavstack::common GTest::gtest_main)
   gtest_discover_tests(fault_detection_test)

@@ -11,6 +11,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -21,6 +22,7 @@
 #include "mavstack/config/config_node.hpp"
 #include "mavstack/sim/plant.hpp"
 #include "mavstack/sim/sensor_models.hpp"
+#include "allocation_counter.hpp"
 
 namespace mavstack::fault_detection {
 namespace {
@@ -126,6 +128,10 @@ class Rig {
     step();
   }
 
+  // Samples stamped in [from, to) never reach the FDI (a lossy link).
+  void drop_imu(std::uint64_t from_ns, std::uint64_t to_ns) { drop_imu_ = {from_ns, to_ns}; }
+  void drop_speeds(std::uint64_t from_ns, std::uint64_t to_ns) { drop_speeds_ = {from_ns, to_ns}; }
+
   std::uint64_t time_ns() const { return plant_.time_ns(); }
   const RotorFdi& fdi() const { return fdi_; }
   RotorFdi& fdi() { return fdi_; }
@@ -133,9 +139,13 @@ class Rig {
   const RotorVector& hover() const { return hover_; }
   const RotorVector& command() const { return command_; }
 
+  std::uint64_t fdi_allocations() const { return fdi_allocations_; }
+
  private:
   void step() {
+    const std::uint64_t before = test::allocation_count();
     fdi_.on_rotor_command({plant_.time_ns(), command_});
+    fdi_allocations_ += test::allocation_count() - before;
     sim::RotorCommand c;
     c.armed = true;
     c.speed_rad_s = command_;
@@ -151,10 +161,14 @@ class Rig {
         const double n0 = hover_(stopped_rotor_);
         n(stopped_rotor_) = sim::quantize_rotor_speed(n0 * decay, unit_rad_s_) * unit_rad_s_;  // eq. 19
       }
-      fdi_.on_rotor_speeds({m.stamp_ns, n});
+      const std::uint64_t before = test::allocation_count();
+      if (m.stamp_ns < drop_speeds_.first || m.stamp_ns >= drop_speeds_.second) fdi_.on_rotor_speeds({m.stamp_ns, n});
+      fdi_allocations_ += test::allocation_count() - before;
     }
     for (const sim::ImuSample& s : out_.imu) {
-      fdi_.on_imu({s.stamp_ns, s.w_B, s.f_B});
+      const std::uint64_t before = test::allocation_count();
+      if (s.stamp_ns < drop_imu_.first || s.stamp_ns >= drop_imu_.second) fdi_.on_imu({s.stamp_ns, s.w_B, s.f_B});
+      fdi_allocations_ += test::allocation_count() - before;
       gyro_B_ = s.w_B;
     }
     if (!out_.ground_truth.empty()) truth_ = out_.ground_truth.back();
@@ -189,6 +203,8 @@ class Rig {
   Eigen::Vector3d gyro_B_{Eigen::Vector3d::Zero()};
   int stopped_rotor_{-1};
   std::uint64_t stop_ns_{0};
+  std::pair<std::uint64_t, std::uint64_t> drop_imu_{0, 0}, drop_speeds_{0, 0};
+  std::uint64_t fdi_allocations_{0};
 };
 
 const char* kind_name(FaultKind k) { return k == FaultKind::kMotorStopped ? "motor stopped" : "thrust lost"; }
@@ -200,7 +216,8 @@ struct Fault {
 
 // Runs open-loop hover with the faults and asserts each is isolated, in order, within 100 ms, with
 // the expected kind, and that no other rotor is named.
-void expect_isolated(const TestVehicle& vehicle, const std::vector<Fault>& faults, FaultKind kind) {
+void expect_isolated(const TestVehicle& vehicle, const std::vector<Fault>& faults, FaultKind kind,
+                     bool closed_loop = false) {
   sim::SimConfig config = default_sim();
   for (const Fault& f : faults) config.faults.rotor_losses.push_back({f.at_ns * 1e-9, f.rotor, 0.0});
   Rig rig(vehicle, config);
@@ -209,9 +226,15 @@ void expect_isolated(const TestVehicle& vehicle, const std::vector<Fault>& fault
     rig.stop_motor_at(faults[0].rotor, faults[0].at_ns);
   }
   const std::uint64_t end_ns = faults.back().at_ns + kMaxDetectionDelayNs + 50 * kMs;
-  while (rig.time_ns() < end_ns) rig.step_open_loop();
+  while (rig.time_ns() < end_ns) {
+    if (closed_loop) {
+      rig.step_closed_loop(Reference());
+    } else {
+      rig.step_open_loop();
+    }
+  }
 
-  const std::string what = vehicle.label + ", " + kind_name(kind) + ", rotor" +
+  const std::string what = vehicle.label + (closed_loop ? ", closed loop, " : ", ") + kind_name(kind) + ", rotor" +
                            (faults.size() > 1 ? "s " : " ") + std::to_string(faults[0].rotor + 1) +
                            (faults.size() > 1 ? " then " + std::to_string(faults[1].rotor + 1) : "");
   const std::vector<Detection>& d = rig.fdi().detections();
@@ -238,9 +261,9 @@ void expect_isolated(const TestVehicle& vehicle, const std::vector<Fault>& fault
   EXPECT_EQ(rig.fdi().counters().stale_speeds, 0u) << what;
 }
 
-void expect_every_rotor_isolated(const TestVehicle& vehicle, FaultKind kind) {
+void expect_every_rotor_isolated(const TestVehicle& vehicle, FaultKind kind, bool closed_loop = false) {
   const int rotors = allocation::make_allocator(vehicle.setup).rotor_count();
-  for (int i = 0; i < rotors; ++i) expect_isolated(vehicle, {{i, kFaultTimeNs}}, kind);
+  for (int i = 0; i < rotors; ++i) expect_isolated(vehicle, {{i, kFaultTimeNs}}, kind, closed_loop);
 }
 
 // A lost propeller (plant rotor_loss, thrust fraction 0, motor spinning) is isolated to its rotor.
@@ -252,6 +275,45 @@ TEST(RotorFdiThrustLoss, HexaPlusIsolatesEachRotorWithin100Ms) {
 }
 TEST(RotorFdiThrustLoss, OctoXIsolatesEachRotorWithin100Ms) {
   expect_every_rotor_isolated(octo_x(), FaultKind::kThrustLost);
+}
+
+// The same with the attitude loop flying (it speeds the other rotors up against the loss).
+TEST(RotorFdiThrustLoss, ClosedLoopIsolatesEachRotorWithin100Ms) {
+  expect_every_rotor_isolated(hexa_x(), FaultKind::kThrustLost, true);
+  expect_every_rotor_isolated(hexa_plus(), FaultKind::kThrustLost, true);
+  expect_every_rotor_isolated(octo_x(), FaultKind::kThrustLost, true);
+}
+
+// phi estimates the lost fraction: 1 - thrust_fraction. Above the threshold the rotor is declared,
+// below it never, however long it lasts.
+TEST(RotorFdiThrustLoss, EstimatedFractionMatchesPartialLoss) {
+  const double threshold = RotorFdiConfig().loss_threshold;
+  for (const double remaining : {0.0, 0.2, 0.4, 0.6, 0.8}) {
+    const double lost = 1.0 - remaining;
+    sim::SimConfig config = default_sim();
+    config.faults.rotor_losses.push_back({kFaultTimeNs * 1e-9, 1, remaining});
+    Rig rig(hexa_x(), config);
+    double phi_sum = 0.0;
+    int phi_samples = 0;
+    while (rig.time_ns() < kFaultTimeNs + 300 * kMs) {
+      rig.step_open_loop();
+      // After the filter has settled on the step, before a declaration removes the rotor.
+      if (rig.time_ns() >= kFaultTimeNs + 20 * kMs && !rig.fdi().failed_rotors()[1]) {
+        phi_sum += rig.fdi().loss_monitor().phi(1);
+        ++phi_samples;
+      }
+    }
+    ASSERT_GT(phi_samples, 0) << "remaining " << remaining;
+    EXPECT_NEAR(phi_sum / phi_samples, lost, 0.1) << "remaining " << remaining;
+    const std::vector<Detection>& d = rig.fdi().detections();
+    if (lost > threshold + 0.05) {
+      ASSERT_EQ(d.size(), 1u) << "remaining " << remaining;
+      EXPECT_EQ(d[0].rotor_index, 1);
+      EXPECT_NEAR(d[0].fraction, lost, 0.1) << "remaining " << remaining;
+    } else if (lost < threshold - 0.05) {
+      EXPECT_TRUE(d.empty()) << "remaining " << remaining;
+    }
+  }
 }
 
 // A stopped motor (speed decaying with tau_down under a held command) is isolated as such.
@@ -355,6 +417,139 @@ TEST(RotorFdiNominal, NoDetectionUnderStepCommands) {
     EXPECT_GT(n.max_attitude.y(), 0.25) << vehicle_by_index(v).label;
     EXPECT_GT(n.max_attitude.z(), 0.2) << vehicle_by_index(v).label;
   }
+}
+
+// Bad samples of every kind are ignored and counted; neither the monitors nor a latched failure
+// suffer: the rotor lost afterwards is still isolated in time, and the failure stays latched.
+TEST(RotorFdiBadInput, IsCountedAndIgnored) {
+  sim::SimConfig config = default_sim();
+  config.faults.rotor_losses.push_back({kFaultTimeNs * 1e-9, 2, 0.0});
+  Rig rig(hexa_x(), config);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  const int n = rig.fdi().rotor_count();
+  auto feed_garbage = [&](RotorFdi& fdi) {
+    const std::uint64_t t = rig.time_ns();
+    const RotorVector hover = rig.hover();
+    RotorVector with_nan = hover;
+    with_nan(1) = nan;
+    RotorVector with_inf = hover;
+    with_inf(0) = -inf;
+    EXPECT_FALSE(fdi.on_imu({t + 1, Eigen::Vector3d(nan, 0.0, 0.0), Eigen::Vector3d(0.0, 0.0, 9.81)}));
+    EXPECT_FALSE(fdi.on_imu({t + 1, Eigen::Vector3d::Zero(), Eigen::Vector3d(0.0, inf, 9.81)}));
+    EXPECT_FALSE(fdi.on_imu({t, Eigen::Vector3d::Zero(), Eigen::Vector3d(0.0, 0.0, 9.81)}));       // repeated
+    EXPECT_FALSE(fdi.on_imu({t - kMs, Eigen::Vector3d::Zero(), Eigen::Vector3d(0.0, 0.0, 9.81)}));  // backwards
+    EXPECT_FALSE(fdi.on_rotor_speeds({t + 1, with_nan}));
+    EXPECT_FALSE(fdi.on_rotor_speeds({t + 1, RotorVector::Constant(n - 2, 500.0)}));
+    EXPECT_FALSE(fdi.on_rotor_speeds({t + 1, RotorVector::Constant(kMaxRotors, 500.0)}));
+    EXPECT_FALSE(fdi.on_rotor_speeds({t + 1, RotorVector()}));
+    EXPECT_FALSE(fdi.on_rotor_speeds({t - kMs, RotorVector::Zero(n)}));  // backwards: a stopped motor
+    EXPECT_FALSE(fdi.on_rotor_command({t - 2 * kMs, RotorVector::Zero(n)}));
+    EXPECT_FALSE(fdi.on_rotor_command({t + 1, with_inf}));
+    EXPECT_FALSE(fdi.on_rotor_command({t + 1, RotorVector::Constant(n + 1, 500.0)}));
+  };
+  while (rig.time_ns() < 300 * kMs) rig.step_open_loop();
+  const RotorFdiCounters before = rig.fdi().counters();
+  feed_garbage(rig.fdi());
+  const RotorFdiCounters& c = rig.fdi().counters();
+  EXPECT_EQ(c.non_finite - before.non_finite, 4u);
+  EXPECT_EQ(c.wrong_rotor_count - before.wrong_rotor_count, 4u);
+  EXPECT_EQ(c.stamp_not_increasing - before.stamp_not_increasing, 4u);
+  EXPECT_EQ(c.imu_samples, before.imu_samples);
+  EXPECT_EQ(c.speed_samples, before.speed_samples);
+  EXPECT_EQ(c.command_samples, before.command_samples);
+
+  while (rig.time_ns() < kFaultTimeNs + 150 * kMs) rig.step_open_loop();
+  ASSERT_EQ(rig.fdi().detections().size(), 1u);
+  EXPECT_EQ(rig.fdi().detections()[0].rotor_index, 2);
+  EXPECT_LE(rig.fdi().detections()[0].stamp_ns, kFaultTimeNs + kMaxDetectionDelayNs);
+  const std::vector<bool> failed = rig.fdi().failed_rotors();
+  feed_garbage(rig.fdi());
+  EXPECT_EQ(rig.fdi().failed_rotors(), failed);
+  EXPECT_EQ(rig.fdi().detections().size(), 1u);
+}
+
+// A lost IMU stretch restarts the filters (counted) and an absent speed stream pauses the thrust
+// monitor (counted), without a false detection; the loss that follows is still isolated in time.
+TEST(RotorFdiBadInput, GapsRestartTheMonitorWithoutFalseDetection) {
+  sim::SimConfig config = default_sim();
+  config.faults.rotor_losses.push_back({kFaultTimeNs * 1e-9, 4, 0.0});
+  Rig rig(hexa_x(), config);
+  rig.drop_imu(200 * kMs, 220 * kMs);
+  while (rig.time_ns() < 300 * kMs) rig.step_open_loop();
+  rig.drop_speeds(300 * kMs, 340 * kMs);
+  while (rig.time_ns() < kFaultTimeNs + 150 * kMs) rig.step_open_loop();
+  const RotorFdiCounters& c = rig.fdi().counters();
+  EXPECT_EQ(c.imu_gaps, 1u);
+  // Stale from the speeds_timeout after the last sample to the first new one.
+  const double timeout_ms = RotorFdiConfig().speeds_timeout_s * 1e3;
+  EXPECT_NEAR(static_cast<double>(c.stale_speeds), 40.0 - timeout_ms, 1.0);
+  ASSERT_EQ(rig.fdi().detections().size(), 1u);
+  EXPECT_EQ(rig.fdi().detections()[0].rotor_index, 4);
+  EXPECT_GE(rig.fdi().detections()[0].stamp_ns, kFaultTimeNs);
+  EXPECT_LE(rig.fdi().detections()[0].stamp_ns, kFaultTimeNs + kMaxDetectionDelayNs);
+}
+
+// reset() forgets the failure; the monitors run on and find the (still missing) rotor again.
+TEST(RotorFdiReset, ForgetsFailuresAndFindsThemAgain) {
+  sim::SimConfig config = default_sim();
+  config.faults.rotor_losses.push_back({kFaultTimeNs * 1e-9, 0, 0.0});
+  Rig rig(hexa_x(), config);
+  while (rig.time_ns() < kFaultTimeNs + 150 * kMs) rig.step_open_loop();
+  ASSERT_EQ(rig.fdi().detections().size(), 1u);
+  rig.fdi().reset();
+  EXPECT_TRUE(rig.fdi().detections().empty());
+  EXPECT_EQ(rig.fdi().failed_rotors(), std::vector<bool>(6, false));
+  const std::uint64_t reset_ns = rig.time_ns();
+  while (rig.time_ns() < reset_ns + 300 * kMs) rig.step_open_loop();
+  ASSERT_EQ(rig.fdi().detections().size(), 1u);
+  EXPECT_EQ(rig.fdi().detections()[0].rotor_index, 0);
+  // Restarted filters settle first, then the persistence runs.
+  const RotorFdiConfig c;
+  EXPECT_GE(rig.fdi().detections()[0].stamp_ns,
+            reset_ns + static_cast<std::uint64_t>((c.settle_time_s + c.loss_persistence_s) * 1e9));
+}
+
+// The sample path, declarations of both kinds included, never allocates (its Eigen types have
+// fixed maximum sizes and so never reach the heap; the counter sees the std containers); a propeller and a motor
+// lost 50 ms apart are both isolated with their kinds.
+TEST(RotorFdiSamplePath, AllocatesNothing) {
+  sim::SimConfig config = default_sim();
+  config.faults.rotor_losses.push_back({kFaultTimeNs * 1e-9, 0, 0.0});
+  config.faults.rotor_losses.push_back({(kFaultTimeNs + 50 * kMs) * 1e-9, 3, 0.0});
+  Rig rig(hexa_x(), config);
+  rig.stop_motor_at(3, kFaultTimeNs + 50 * kMs);
+  while (rig.time_ns() < kFaultTimeNs + 200 * kMs) rig.step_open_loop();
+  EXPECT_EQ(rig.fdi_allocations(), 0u);
+  ASSERT_EQ(rig.fdi().detections().size(), 2u);
+  EXPECT_EQ(rig.fdi().detections()[0].rotor_index, 0);
+  EXPECT_EQ(rig.fdi().detections()[0].kind, FaultKind::kThrustLost);
+  EXPECT_EQ(rig.fdi().detections()[1].rotor_index, 3);
+  EXPECT_EQ(rig.fdi().detections()[1].kind, FaultKind::kMotorStopped);
+  EXPECT_GT(test::allocation_count(), 0u) << "the counter counts";
+}
+
+// A config value out of range is a construction error naming the key.
+TEST(RotorFdiConfig, OutOfRangeValuesAreRejected) {
+  const allocation::Allocator allocator = allocation::make_allocator(hexa_x().setup);
+  const vehicle::VehicleDescription& v = hexa_x().setup.vehicle;
+  auto rejects = [&](auto edit, const std::string& key) {
+    RotorFdiConfig c;
+    edit(c);
+    try {
+      RotorFdi fdi(allocator, v, c);
+      ADD_FAILURE() << key << " accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+  };
+  rejects([](RotorFdiConfig& c) { c.loss_threshold = 0.0; }, "loss_threshold");
+  rejects([](RotorFdiConfig& c) { c.filter_cutoff_hz = 500.0; }, "filter_cutoff_hz");
+  rejects([](RotorFdiConfig& c) { c.gyro_noise_density = std::nan(""); }, "gyro_noise_density");
+  rejects([](RotorFdiConfig& c) { c.stop_threshold = 1.0; }, "stop_threshold");
+  rejects([](RotorFdiConfig& c) { c.max_imu_gap_s = 0.0005; }, "max_imu_gap_s");
+  rejects([](RotorFdiConfig& c) { c.min_signature_sigma = -1.0; }, "min_signature_sigma");
+  EXPECT_NO_THROW(RotorFdi(allocator, v, RotorFdiConfig()));
 }
 
 }  // namespace
