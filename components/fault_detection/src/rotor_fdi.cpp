@@ -60,7 +60,6 @@ RotorFdi::RotorFdi(const allocation::Allocator& allocator, const vehicle::Vehicl
   require(c.stop_persistence_s >= 0.0 && c.stop_persistence_s < 10.0, "stop_persistence_s must be in [0, 10)");
   require(c.stop_min_expected_rad_s > 0.0 && finite(c.stop_min_expected_rad_s),
           "stop_min_expected_rad_s must be > 0");
-  require(c.suspect_deficit > 0.0 && c.suspect_deficit < 1.0, "suspect_deficit must be in (0, 1)");
   require(c.command_timeout_s > 0.0 && c.command_timeout_s < 10.0, "command_timeout_s must be in (0, 10)");
   require(vehicle.motor_time_constant_up_s > 0.0 && vehicle.motor_time_constant_down_s > 0.0,
           "the vehicle's motor time constants must be > 0");
@@ -144,6 +143,9 @@ void RotorFdi::reset() {
   nominal_ = NominalStatistics();
   deficit_.setZero();
   deficit_active_.fill(false);
+  loss_.bias.setZero();
+  bias_per_thrust_.setZero();
+  bias_started_ = false;
   restart_filters();
 }
 
@@ -151,7 +153,6 @@ void RotorFdi::restart_filters() {
   restart_ = true;
   candidate_ = -1;
   loss_.residual.setZero();
-  loss_.bias.setZero();
   loss_.phi.setZero();
   loss_.signature_sigma.setZero();
   loss_.best_rotor = -1;
@@ -322,6 +323,10 @@ bool RotorFdi::on_imu(const ImuSample& imu) {
     if (!failed_[static_cast<std::size_t>(i)]) u_predicted -= s.col(i);
   }
   const Eigen::Vector4d raw = u_measured - u_predicted;
+  // Slow model errors (a centre-of-mass offset's torque, a k_T error) scale with the thrust: the
+  // bias is tracked as a fraction of the predicted T.
+  const double thrust = std::max(u_predicted(3), 1e-3 * hover_thrust_);
+  loss_.bias = bias_per_thrust_ * thrust;
   const Eigen::Vector4d r = raw - loss_.bias;
 
   // Weighted least squares per rotor: phi_i = s_i' W r / s_i' W s_i, with standard deviation
@@ -353,14 +358,23 @@ bool RotorFdi::on_imu(const ImuSample& imu) {
   loss_.explained = energy > 0.0 ? best_explained / energy : 0.0;
 
   const bool settled = imu.stamp_ns >= settle_until_ns_;
-  // The bias follows slow model errors only while nothing looks like a loss.
   const bool flying = u_predicted(3) >= config_.min_thrust_fraction * hover_thrust_;
+  // The bias follows slow model errors in flight while nothing looks like a loss, and over the first
+  // settle time unconditionally (the FDI starts on a healthy vehicle): a running mean until it is
+  // as long as the time constant, then exponential.
+  const bool learning_start = !bias_started_ || imu.stamp_ns < bias_start_ns_ + nanoseconds(config_.settle_time_s);
+  if (config_.bias_time_constant_s > 0.0 && flying &&
+      (learning_start || max_phi < 0.5 * config_.loss_threshold)) {
+    if (!bias_started_) {
+      bias_started_ = true;
+      bias_start_ns_ = imu.stamp_ns;
+    }
+    const double window = std::min(config_.bias_time_constant_s, seconds(imu.stamp_ns - bias_start_ns_) + dt);
+    bias_per_thrust_ += std::min(1.0, dt / window) * (raw / thrust - bias_per_thrust_);
+  }
   if (!settled || !flying) {
     candidate_ = -1;
     return false;
-  }
-  if (config_.bias_time_constant_s > 0.0 && max_phi < 0.5 * config_.loss_threshold) {
-    loss_.bias += std::min(1.0, dt / config_.bias_time_constant_s) * (raw - loss_.bias);
   }
 
   const bool none_failed = std::none_of(failed_.begin(), failed_.end(), [](bool f) { return f; });
@@ -371,8 +385,7 @@ bool RotorFdi::on_imu(const ImuSample& imu) {
   }
 
   const bool candidate = best >= 0 && loss_.phi(best) > config_.loss_threshold &&
-                         loss_.explained >= config_.min_explained &&
-                         deficit_(best) <= config_.suspect_deficit;
+                         loss_.explained >= config_.min_explained;
   if (!candidate) {
     candidate_ = -1;
     return false;

@@ -69,10 +69,10 @@ const TestVehicle& octo_x() {
 }
 
 // The plant's rotors from the same geometry object the allocator uses (as the sim node does).
-sim::PlantModel plant_model(const allocation::AllocationSetup& setup) {
+sim::PlantModel plant_model(const allocation::AllocationSetup& setup, const Eigen::Vector3d& centre_of_mass_B) {
   std::vector<vehicle::RotorDescription> rotors;
   for (const allocation::Rotor& r : setup.geometry->rotors()) {
-    rotors.push_back({r.position_l * setup.vehicle.arm_length_m, r.spin,
+    rotors.push_back({r.position_l * setup.vehicle.arm_length_m - centre_of_mass_B, r.spin,
                       setup.vehicle.rotor_moment_constant * r.moment_factor});
   }
   return sim::make_plant_model(setup.vehicle, rotors);
@@ -95,10 +95,12 @@ struct Reference {
 // is stamped t; the plant's samples at t + 1 ms follow.
 class Rig {
  public:
-  Rig(const TestVehicle& vehicle, const sim::SimConfig& config)
+  // `centre_of_mass_B`: where the plant's centre of mass really is (m, B); the FDI assumes 0.
+  Rig(const TestVehicle& vehicle, const sim::SimConfig& config, const RotorFdiConfig& fdi_config = RotorFdiConfig(),
+      const Eigen::Vector3d& centre_of_mass_B = Eigen::Vector3d::Zero())
       : allocator_(allocation::make_allocator(vehicle.setup)),
-        fdi_(allocator_, vehicle.setup.vehicle),
-        plant_(plant_model(vehicle.setup), config),
+        fdi_(allocator_, vehicle.setup.vehicle, fdi_config),
+        plant_(plant_model(vehicle.setup, centre_of_mass_B), config),
         tau_down_s_(vehicle.setup.vehicle.motor_time_constant_down_s),
         unit_rad_s_(vehicle.setup.vehicle.rotor_speed_unit_rad_s) {
     const double g = vehicle.setup.vehicle.gravity_m_s2;
@@ -343,12 +345,14 @@ struct Nominal {
   NominalStatistics statistics;
   double max_speed_change_rad_s;  // largest |n_cmd - n_hover| flown
   Eigen::Vector3d max_attitude;   // largest |roll|, |pitch|, |yaw| flown (rad)
+  std::size_t detections;
+  std::uint64_t stale_speeds, imu_samples;
 };
 
-Nominal fly_nominal(const TestVehicle& vehicle, const sim::SimConfig& config, bool manoeuvres,
-                    const std::string& what) {
-  Rig rig(vehicle, config);
-  Nominal n{NominalStatistics(), 0.0, Eigen::Vector3d::Zero()};
+Nominal run_nominal(const TestVehicle& vehicle, const sim::SimConfig& config, bool manoeuvres,
+                    const RotorFdiConfig& fdi_config, const Eigen::Vector3d& centre_of_mass_B) {
+  Rig rig(vehicle, config, fdi_config, centre_of_mass_B);
+  Nominal n{NominalStatistics(), 0.0, Eigen::Vector3d::Zero(), 0, 0, 0};
   const std::uint64_t end_ns = static_cast<std::uint64_t>(kNominalDurationS * 1e9);
   while (rig.time_ns() < end_ns) {
     Reference ref;
@@ -374,14 +378,25 @@ Nominal fly_nominal(const TestVehicle& vehicle, const sim::SimConfig& config, bo
         Eigen::Vector3d(std::abs(std::atan2(R(2, 1), R(2, 2))), std::abs(std::asin(std::clamp(-R(2, 0), -1.0, 1.0))),
                         std::abs(std::atan2(R(1, 0), R(0, 0)))));
   }
-  const RotorFdi& fdi = rig.fdi();
-  EXPECT_TRUE(fdi.detections().empty()) << what << ": rotor " << fdi.detections().front().rotor_index + 1 << " ("
-                                        << kind_name(fdi.detections().front().kind) << ") at "
-                                        << fdi.detections().front().stamp_ns * 1e-9 << " s";
-  EXPECT_EQ(fdi.counters().stale_speeds, 0u) << what;
-  EXPECT_GE(fdi.counters().imu_samples, static_cast<std::uint64_t>(kNominalDurationS * 1000.0) - 1) << what;
-  n.statistics = fdi.nominal();
-  const RotorFdiConfig c;
+  n.statistics = rig.fdi().nominal();
+  n.detections = rig.fdi().detections().size();
+  n.stale_speeds = rig.fdi().counters().stale_speeds;
+  n.imu_samples = rig.fdi().counters().imu_samples;
+  if (n.detections > 0) {
+    const Detection& d = rig.fdi().detections().front();
+    std::printf("[ detected ] rotor %d (%s) at %.3f s\n", d.rotor_index + 1, kind_name(d.kind), d.stamp_ns * 1e-9);
+  }
+  return n;
+}
+
+Nominal fly_nominal(const TestVehicle& vehicle, const sim::SimConfig& config, bool manoeuvres,
+                    const std::string& what, const RotorFdiConfig& fdi_config = RotorFdiConfig(),
+                    const Eigen::Vector3d& centre_of_mass_B = Eigen::Vector3d::Zero()) {
+  const Nominal n = run_nominal(vehicle, config, manoeuvres, fdi_config, centre_of_mass_B);
+  EXPECT_EQ(n.detections, 0u) << what;
+  EXPECT_EQ(n.stale_speeds, 0u) << what;
+  EXPECT_GE(n.imu_samples, static_cast<std::uint64_t>(kNominalDurationS * 1000.0) - 1) << what;
+  const RotorFdiConfig& c = fdi_config;
   std::printf("[ margin   ] %s: max phi %.3f (rotor %d at %.3f s), margin %.1f; max deficit %.3f, margin %.1f\n",
               what.c_str(), n.statistics.max_loss_fraction, n.statistics.max_loss_rotor + 1,
               n.statistics.max_loss_stamp_ns * 1e-9, c.loss_threshold / n.statistics.max_loss_fraction,
@@ -416,6 +431,23 @@ TEST(RotorFdiNominal, NoDetectionUnderStepCommands) {
     EXPECT_GT(n.max_attitude.x(), 0.25) << vehicle_by_index(v).label;
     EXPECT_GT(n.max_attitude.y(), 0.25) << vehicle_by_index(v).label;
     EXPECT_GT(n.max_attitude.z(), 0.2) << vehicle_by_index(v).label;
+  }
+}
+
+// A centre of mass 1-2 cm off the rotor plane's centre (the FDI assumes 0) makes the rotors trim a
+// torque that Eq. 18 reads as a missing rotor: without the bias tracking it eats the margin (at 2 cm
+// a false detection), with it the step sequence keeps its margin.
+TEST(RotorFdiNominal, BiasTrackingAbsorbsCentreOfMassOffset) {
+  RotorFdiConfig tracking;
+  tracking.bias_time_constant_s = 2.0;
+  for (const double offset_m : {0.01, 0.02}) {
+    const Eigen::Vector3d com_B(offset_m, offset_m, 0.0);
+    const std::string what = "firefly.yaml, steps, centre of mass +" + std::to_string(offset_m) + " m in x and y";
+    const Nominal off = run_nominal(hexa_x(), default_sim(), true, RotorFdiConfig(), com_B);
+    const Nominal on = fly_nominal(hexa_x(), default_sim(), true, what + ", bias tracked", tracking, com_B);
+    std::printf("[ margin   ] %s, bias not tracked: max phi %.3f, %zu detections\n", what.c_str(),
+                off.statistics.max_loss_fraction, off.detections);
+    EXPECT_GT(off.statistics.max_loss_fraction, 2.0 * on.statistics.max_loss_fraction) << what;
   }
 }
 

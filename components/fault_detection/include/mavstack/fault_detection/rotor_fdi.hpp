@@ -52,10 +52,12 @@ struct RotorFdiConfig {
   double accel_noise_density{2.2556e-3};  // m/s^2/sqrt(Hz), > 0: weight of the thrust axis
   double model_error_fraction{0.05};  // model error per axis as a fraction of one rotor's hover
                                       // effect on that axis (k, A, drag, quantization), >= 0
-  double bias_time_constant_s{0.0};   // > 0: subtract a residual offset tracked with this time
-                                      // constant while no rotor is suspected (centre-of-mass
-                                      // offset, k errors, accelerometer bias) (s); 0: off. Only
-                                      // for samples fed in flight: ground contact would be learnt
+  double bias_time_constant_s{0.0};   // > 0: subtract a residual offset proportional to T (a
+                                      // centre-of-mass offset, k errors), tracked with this time
+                                      // constant while no phi exceeds half the threshold, and
+                                      // unconditionally over the first settle time (the vehicle is
+                                      // assumed healthy when the FDI starts) (s); 0: off. Feed it
+                                      // flight only: ground contact would be learnt
   double min_thrust_fraction{0.5};    // judge only while the predicted T is at least this fraction
                                       // of the hover thrust (not at idle or on the ground), [0, 1)
   double settle_time_s{0.1};          // after the first sample or a gap: no decisions (s), >= 0
@@ -65,8 +67,6 @@ struct RotorFdiConfig {
   double stop_threshold{0.5};         // speed deficit (n_expected - n_meas) / n_expected, in (0, 1)
   double stop_persistence_s{0.03};    // deficit above threshold this long (s), >= 0
   double stop_min_expected_rad_s{50.0};  // rotors expected slower than this are not judged (rad/s)
-  double suspect_deficit{0.2};        // a rotor this far below its expected speed is left to the
-                                      // motor-stop monitor: the IMU monitor does not name it, in (0, 1)
   double command_timeout_s{0.1};      // an older command is not used (s), > 0
 };
 
@@ -104,7 +104,7 @@ struct NominalStatistics {
 /// The latest values of the thrust-loss monitor, for status messages and tests.
 struct LossMonitorState {
   Eigen::Vector4d residual{Eigen::Vector4d::Zero()};  // r - bias, filtered (u_i units)
-  Eigen::Vector4d bias{Eigen::Vector4d::Zero()};
+  Eigen::Vector4d bias{Eigen::Vector4d::Zero()};  // subtracted model error (bias_time_constant_s)
   RotorVector phi;                    // WLS fit per rotor (0 for failed and unobservable rotors)
   RotorVector signature_sigma;        // weighted norm of each rotor's loss signature s_i
   int best_rotor{-1};                 // the rotor whose loss explains r best (-1: none)
@@ -211,6 +211,9 @@ class RotorFdi {
   Eigen::Vector3d w_prev_B_{Eigen::Vector3d::Zero()};
   double f_z_prev_{0.0};
   RotorVector n2_prev_;
+  Eigen::Vector4d bias_per_thrust_{Eigen::Vector4d::Zero()};
+  bool bias_started_{false};
+  std::uint64_t bias_start_ns_{0};
   int candidate_{-1};
   std::uint64_t candidate_since_ns_{0};
 };
