@@ -2,7 +2,8 @@
 add_library(mavstack_fault_detection src/rotor_fdi.cpp)
 add_library(mavstack::fault_detection ALIAS mavstack_fault_detection)
 target_include_directories(mavstack_fault_detection PUBLIC include)
-target_link_libraries(mavstack_fault_detection PUBLIC Eigen3::Eigen mavstack::allocation)
+# common: SampleGate, the input checks every component applies.
+target_link_libraries(mavstack_fault_detection PUBLIC Eigen3::Eigen mavstack::allocation mavstack::common)
 
 if(MAVSTACK_BUILD_TESTS)
   # The thrust-loss cases run the real plant model (mavstack::sim) on the shipped vehicle files.

@@ -140,6 +140,9 @@ RotorFdi::RotorFdi(const allocation::Allocator& allocator, const vehicle::Vehicl
 void RotorFdi::reset() {
   std::fill(failed_.begin(), failed_.end(), false);
   detections_.clear();
+  imu_gate_.reset();
+  speeds_gate_.reset();
+  command_gate_.reset();
   nominal_ = NominalStatistics();
   deficit_.setZero();
   deficit_active_.fill(false);
@@ -159,20 +162,34 @@ void RotorFdi::restart_filters() {
   loss_.explained = 0.0;
 }
 
-bool RotorFdi::valid_rotor_sample(const RotorSpeedsSample& s, std::uint64_t last_stamp, bool seen) {
+RotorFdiCounters RotorFdi::counters() const {
+  RotorFdiCounters c = counters_;
+  c.imu = imu_gate_.counters();
+  c.speeds = speeds_gate_.counters();
+  c.command = command_gate_.counters();
+  return c;
+}
+
+bool RotorFdi::admit(SampleGate* gate, const RotorSpeedsSample& s) {
   if (s.speed_rad_s.size() != rotor_count_) {
-    ++counters_.wrong_rotor_count;
+    gate->reject(SampleVerdict::kBadSize);
     return false;
   }
-  if (!s.speed_rad_s.allFinite()) {
-    ++counters_.non_finite;
-    return false;
-  }
-  if (seen && s.stamp_ns <= last_stamp) {
-    ++counters_.stamp_not_increasing;
-    return false;
-  }
-  return true;
+  const SampleVerdict verdict = gate->check(s.stamp_ns, s.seq, s.speed_rad_s.allFinite());
+  if (verdict == SampleVerdict::kNewTimeline && gate->counters().timeline_changes > 0) restart_monitors();
+  return accepted(verdict);
+}
+
+// Another timeline (a restarted simulator, a clock jump): the models start over from the next
+// samples; the latched failures stay.
+void RotorFdi::restart_monitors() {
+  have_command_ = false;
+  have_expected_ = false;
+  have_speeds_ = false;
+  have_imu_ = false;
+  deficit_.setZero();
+  deficit_active_.fill(false);
+  restart_filters();
 }
 
 // The motor lag, first order with tau_up while speeding up and tau_down while slowing down, solved
@@ -198,8 +215,7 @@ bool RotorFdi::declare(int rotor, FaultKind kind, std::uint64_t stamp_ns, double
 }
 
 bool RotorFdi::on_rotor_command(const RotorSpeedsSample& command) {
-  if (!valid_rotor_sample(command, command_stamp_ns_, have_command_)) return false;
-  ++counters_.command_samples;
+  if (!admit(&command_gate_, command)) return false;
   advance_expected(command.stamp_ns);  // the previous command acted until now
   command_ = command.speed_rad_s;
   command_stamp_ns_ = command.stamp_ns;
@@ -208,8 +224,7 @@ bool RotorFdi::on_rotor_command(const RotorSpeedsSample& command) {
 }
 
 bool RotorFdi::on_rotor_speeds(const RotorSpeedsSample& measured) {
-  if (!valid_rotor_sample(measured, speeds_stamp_ns_, have_speeds_)) return false;
-  ++counters_.speed_samples;
+  if (!admit(&speeds_gate_, measured)) return false;
   const RotorVector& n = measured.speed_rad_s;
   speeds_squared_ = n.cwiseAbs2();
   speeds_stamp_ns_ = measured.stamp_ns;
@@ -256,15 +271,9 @@ bool RotorFdi::on_rotor_speeds(const RotorSpeedsSample& measured) {
 }
 
 bool RotorFdi::on_imu(const ImuSample& imu) {
-  if (!imu.w_B.allFinite() || !imu.f_B.allFinite()) {
-    ++counters_.non_finite;
-    return false;
-  }
-  if (have_imu_ && imu.stamp_ns <= imu_stamp_ns_) {
-    ++counters_.stamp_not_increasing;
-    return false;
-  }
-  ++counters_.imu_samples;
+  const SampleVerdict verdict = imu_gate_.check(imu.stamp_ns, imu.seq, imu.w_B.allFinite() && imu.f_B.allFinite());
+  if (!accepted(verdict)) return false;
+  if (verdict == SampleVerdict::kNewTimeline && imu_gate_.counters().timeline_changes > 0) restart_monitors();
   const bool gap = have_imu_ && imu.stamp_ns - imu_stamp_ns_ > nanoseconds(config_.max_imu_gap_s);
   if (gap) ++counters_.imu_gaps;
   const double dt = have_imu_ ? seconds(imu.stamp_ns - imu_stamp_ns_) : 0.0;

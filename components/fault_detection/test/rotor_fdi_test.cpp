@@ -381,7 +381,7 @@ Nominal run_nominal(const TestVehicle& vehicle, const sim::SimConfig& config, bo
   n.statistics = rig.fdi().nominal();
   n.detections = rig.fdi().detections().size();
   n.stale_speeds = rig.fdi().counters().stale_speeds;
-  n.imu_samples = rig.fdi().counters().imu_samples;
+  n.imu_samples = rig.fdi().counters().imu.accepted;
   if (n.detections > 0) {
     const Detection& d = rig.fdi().detections().front();
     std::printf("[ detected ] rotor %d (%s) at %.3f s\n", d.rotor_index + 1, kind_name(d.kind), d.stamp_ns * 1e-9);
@@ -483,13 +483,26 @@ TEST(RotorFdiBadInput, IsCountedAndIgnored) {
   while (rig.time_ns() < 300 * kMs) rig.step_open_loop();
   const RotorFdiCounters before = rig.fdi().counters();
   feed_garbage(rig.fdi());
-  const RotorFdiCounters& c = rig.fdi().counters();
-  EXPECT_EQ(c.non_finite - before.non_finite, 4u);
-  EXPECT_EQ(c.wrong_rotor_count - before.wrong_rotor_count, 4u);
-  EXPECT_EQ(c.stamp_not_increasing - before.stamp_not_increasing, 4u);
-  EXPECT_EQ(c.imu_samples, before.imu_samples);
-  EXPECT_EQ(c.speed_samples, before.speed_samples);
-  EXPECT_EQ(c.command_samples, before.command_samples);
+  const RotorFdiCounters c = rig.fdi().counters();
+  EXPECT_EQ(c.imu.non_finite - before.imu.non_finite, 2u);
+  EXPECT_EQ(c.imu.duplicate - before.imu.duplicate, 1u);
+  EXPECT_EQ(c.imu.reordered - before.imu.reordered, 1u);
+  EXPECT_EQ(c.speeds.non_finite - before.speeds.non_finite, 1u);
+  EXPECT_EQ(c.speeds.bad_size - before.speeds.bad_size, 3u);
+  EXPECT_EQ(c.speeds.reordered - before.speeds.reordered, 1u);
+  EXPECT_EQ(c.command.non_finite - before.command.non_finite, 1u);
+  EXPECT_EQ(c.command.bad_size - before.command.bad_size, 1u);
+  EXPECT_EQ(c.command.reordered - before.command.reordered, 1u);
+  EXPECT_EQ(c.imu.accepted, before.imu.accepted);
+  EXPECT_EQ(c.speeds.accepted, before.speeds.accepted);
+  EXPECT_EQ(c.command.accepted, before.command.accepted);
+  // One far-future stamp per stream must not blind it: rejected, and the next samples go on.
+  const std::uint64_t future = rig.time_ns() + 3600ULL * 1000 * kMs;
+  EXPECT_FALSE(rig.fdi().on_imu({future, Eigen::Vector3d::Zero(), Eigen::Vector3d(0.0, 0.0, 9.81)}));
+  EXPECT_FALSE(rig.fdi().on_rotor_speeds({future, rig.hover()}));
+  EXPECT_FALSE(rig.fdi().on_rotor_command({future, rig.hover()}));
+  const RotorFdiCounters after = rig.fdi().counters();
+  EXPECT_EQ(after.imu.future + after.speeds.future + after.command.future, 3u);
 
   while (rig.time_ns() < kFaultTimeNs + 150 * kMs) rig.step_open_loop();
   ASSERT_EQ(rig.fdi().detections().size(), 1u);
@@ -511,7 +524,7 @@ TEST(RotorFdiBadInput, GapsRestartTheMonitorWithoutFalseDetection) {
   while (rig.time_ns() < 300 * kMs) rig.step_open_loop();
   rig.drop_speeds(300 * kMs, 340 * kMs);
   while (rig.time_ns() < kFaultTimeNs + 150 * kMs) rig.step_open_loop();
-  const RotorFdiCounters& c = rig.fdi().counters();
+  const RotorFdiCounters c = rig.fdi().counters();
   EXPECT_EQ(c.imu_gaps, 1u);
   // Stale from the speeds_timeout after the last sample to the first new one.
   const double timeout_ms = RotorFdiConfig().speeds_timeout_s * 1e3;

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include "mavstack/allocation/allocator.hpp"
+#include "mavstack/common/sample_gate.hpp"
 #include "mavstack/vehicle/vehicle_description.hpp"
 
 namespace mavstack::fault_detection {
@@ -26,6 +27,7 @@ enum class FaultKind {
 struct RotorSpeedsSample {
   std::uint64_t stamp_ns;
   RotorVector speed_rad_s;  // n, one entry per rotor (rad/s)
+  std::uint64_t seq{0};     // header.seq; 0: not numbered
 };
 
 /// One IMU sample (at the centre of mass, axes along B).
@@ -33,6 +35,7 @@ struct ImuSample {
   std::uint64_t stamp_ns;
   Eigen::Vector3d w_B;  // gyro (rad/s)
   Eigen::Vector3d f_B;  // specific force (m/s^2); z_B carries T of Eq. 18
+  std::uint64_t seq{0};  // header.seq; 0: not numbered
 };
 
 /// Tuning, with defaults for a FireFly-class vehicle and an ADIS16448-class IMU at 1 kHz.
@@ -78,16 +81,13 @@ struct Detection {
   double fraction;        // kThrustLost: estimated phi; kMotorStopped: speed deficit (both 0..1)
 };
 
-/// Bad or unusable input: ignored, counted here, never thrown.
+/// Bad or unusable input: ignored, counted here, never thrown. Each stream passes a SampleGate
+/// (non-finite, wrong rotor count as bad_size, duplicate, reordered, far-future stamps; a new
+/// timeline restarts the filters and monitors but keeps the latched failures).
 struct RotorFdiCounters {
-  std::uint64_t imu_samples{0};       // accepted
-  std::uint64_t speed_samples{0};     // accepted
-  std::uint64_t command_samples{0};   // accepted
-  std::uint64_t non_finite{0};        // a sample with a NaN or infinite entry
-  std::uint64_t wrong_rotor_count{0};
-  std::uint64_t stamp_not_increasing{0};  // stamp <= the previous one of the same topic
-  std::uint64_t imu_gaps{0};          // IMU restarts after a gap longer than max_imu_gap_s
-  std::uint64_t stale_speeds{0};      // IMU samples without fresh measured speeds
+  SampleGateCounters imu, speeds, command;
+  std::uint64_t imu_gaps{0};      // IMU restarts after a gap longer than max_imu_gap_s
+  std::uint64_t stale_speeds{0};  // IMU samples without fresh measured speeds
 };
 
 /// The largest test statistics seen after settling while no rotor was declared failed: the
@@ -146,7 +146,7 @@ class RotorFdi {
   int rotor_count() const { return rotor_count_; }
   const std::vector<bool>& failed_rotors() const { return failed_; }
   const std::vector<Detection>& detections() const { return detections_; }
-  const RotorFdiCounters& counters() const { return counters_; }
+  RotorFdiCounters counters() const;  // a snapshot
   const NominalStatistics& nominal() const { return nominal_; }
   const LossMonitorState& loss_monitor() const { return loss_; }
   const RotorVector& speed_deficit() const { return deficit_; }
@@ -165,7 +165,8 @@ class RotorFdi {
     Channels step(const Channels& x);
   };
 
-  bool valid_rotor_sample(const RotorSpeedsSample& s, std::uint64_t last_stamp, bool seen);
+  bool admit(SampleGate* gate, const RotorSpeedsSample& s);
+  void restart_monitors();
   void advance_expected(std::uint64_t stamp_ns);
   bool declare(int rotor, FaultKind kind, std::uint64_t stamp_ns, double fraction);
   void restart_filters();
@@ -183,7 +184,8 @@ class RotorFdi {
   Filter filter_;
   std::vector<bool> failed_;
   std::vector<Detection> detections_;  // capacity rotor_count: at most one per rotor
-  RotorFdiCounters counters_;
+  SampleGate imu_gate_, speeds_gate_, command_gate_;
+  RotorFdiCounters counters_;  // imu_gaps, stale_speeds; the gates count the rest
   NominalStatistics nominal_;
   LossMonitorState loss_;
 
