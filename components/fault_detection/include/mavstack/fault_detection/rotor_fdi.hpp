@@ -124,9 +124,12 @@ struct LossMonitorState {
 ///    changes u_i by -phi_i diag(k) A_i n_i^2 (its filtered column is the signature s_i); phi_i is
 ///    fitted by least squares weighted by each axis's noise plus model error, the rotor with the
 ///    largest explained energy is the candidate, and it is declared when phi_i > loss_threshold
-///    holds for loss_persistence_s. Rotors whose signature is too small to tell from noise (near
-///    idle) are not judged.
-/// Failures latch until reset(). After construction no sample allocates memory.
+///    holds (and the fit explains min_explained of the residual) for loss_persistence_s. Rotors
+///    whose signature is too small to tell from noise (near idle) are not judged; so a stopping
+///    motor, whose signature vanishes with its speed, is left to the first monitor.
+/// Each sample is judged with the latest accepted samples of the
+/// other streams (speeds older than speeds_timeout_s pause the thrust monitor). Failures latch
+/// until reset() (call it at take-off if bias tracking is on). No sample allocates memory.
 class RotorFdi {
  public:
   /// A, k and the rotor limits from `allocator`; motor time constants, inertia (for the
