@@ -6,7 +6,9 @@
 
 namespace mavstack::fault_detection::test {
 
-/// operator new calls since the start of the process.
+/// Whether operator new is counted (not in a sanitizer build, whose runtime owns operator new).
+bool counting_allocations();
+/// operator new calls since the start of the process (0 if not counting).
 std::uint64_t allocation_count();
 
 }  // namespace mavstack::fault_detection::test

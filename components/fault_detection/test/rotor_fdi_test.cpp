@@ -559,6 +559,7 @@ TEST(RotorFdiReset, ForgetsFailuresAndFindsThemAgain) {
 // fixed maximum sizes and so never reach the heap; the counter sees the std containers); a propeller and a motor
 // lost 50 ms apart are both isolated with their kinds.
 TEST(RotorFdiSamplePath, AllocatesNothing) {
+  if (!test::counting_allocations()) GTEST_SKIP() << "a sanitizer build: operator new is the sanitizer's";
   sim::SimConfig config = default_sim();
   config.faults.rotor_losses.push_back({kFaultTimeNs * 1e-9, 0, 0.0});
   config.faults.rotor_losses.push_back({(kFaultTimeNs + 50 * kMs) * 1e-9, 3, 0.0});
