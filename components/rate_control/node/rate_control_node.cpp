@@ -105,17 +105,19 @@ class RateControlNode : public runtime::Component {
     // A spike is flown as the previous sample (mavstack/common/imu_spike_filter.hpp): one glitched gyro
     // sample would otherwise command a full-authority angular acceleration for a step. A re-sent step is
     // flown as it was the first time.
-    if (v != SampleVerdict::kRepeat || filtered_.header().stamp_ns() != stamp) {
-      filtered_ = imu;
-      Eigen::Vector3d gyro = to_eigen(imu.gyro_B()), accel = to_eigen(imu.accel_B());
-      if (spike_filter_.filter(&gyro, &accel)) {
-        for (int i = 0; i < 3; ++i) {
-          filtered_.gyro_B()[static_cast<std::size_t>(i)] = gyro[i];
-          filtered_.accel_B()[static_cast<std::size_t>(i)] = accel[i];
-        }
-      }
+    // A re-sent step keeps the values flown the first time, and its own lockstep call.
+    if (v != SampleVerdict::kRepeat || flown_stamp_ != stamp) {
+      flown_gyro_ = to_eigen(imu.gyro_B());
+      flown_accel_ = to_eigen(imu.accel_B());
+      spike_filter_.filter(&flown_gyro_, &flown_accel_);
+      flown_stamp_ = stamp;
     }
-    on_filtered_imu_locked(filtered_, stamp);
+    msg::ImuSample flown = imu;
+    for (std::size_t i = 0; i < 3; ++i) {
+      flown.gyro_B()[i] = flown_gyro_[static_cast<Eigen::Index>(i)];
+      flown.accel_B()[i] = flown_accel_[static_cast<Eigen::Index>(i)];
+    }
+    on_filtered_imu_locked(flown, stamp);
   }
 
   void on_filtered_imu_locked(const msg::ImuSample& imu, std::uint64_t stamp) {
@@ -187,7 +189,8 @@ class RateControlNode : public runtime::Component {
   std::uint64_t imu_dropped_{0};  // overwritten in recent_imu_ before being answered
   SampleGate imu_gate_, state_gate_, command_gate_;
   ImuSpikeFilter spike_filter_;
-  msg::ImuSample filtered_;  // the last sample as flown
+  std::uint64_t flown_stamp_{0};  // the last sample's stamp and its values as flown (after the filter)
+  Eigen::Vector3d flown_gyro_{Eigen::Vector3d::Zero()}, flown_accel_{Eigen::Vector3d::Zero()};
   std::atomic<std::uint64_t> updates_{0}, fallbacks_{0};
   dds::Writer<msg::AngularAccelThrust> output_writer_;
   runtime::StepResponder<msg::AngularAccelThrust> answers_;  // guarded by mutex_
