@@ -304,6 +304,19 @@ foreach(kind dropout spike outliers late)
   set_tests_properties(fly_sensor_${kind} PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE FIXTURES_REQUIRED sensor_clean)
   math(EXPR sensor_domain "${sensor_domain} + 1")
 endforeach()
+# Rotors lost in flight (issue 20): the composed stack's rotor fault detector isolates each, the allocator
+# takes it out of A, and the vehicle flies on and lands (tests/flight/check_rotor_loss.py: ROTORS LOSS_S).
+foreach(spec "hover;187;0;9.0" "fast;188;1;10.5" "octo;189;0,3;9.0,9.5" "hexa_plus;190;0;9.0")
+  list(GET spec 0 name)
+  list(GET spec 1 domain)
+  list(GET spec 2 rotors)
+  list(GET spec 3 losses)
+  add_test(NAME fly_rotor_loss_${name}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/flight/check_rotor_loss.py ${mav}
+            ${CMAKE_CURRENT_SOURCE_DIR}/flight/rotor_loss_${name}.yaml ${domain} ${CMAKE_CURRENT_BINARY_DIR}/rotor_loss_${name}
+            ${rotors} ${losses})
+  set_tests_properties(fly_rotor_loss_${name} PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+endforeach()
 add_subdirectory(recorder)
 
 # Parameter identification from a recording (MCAP of the simulated excitation) equals the in-process run.

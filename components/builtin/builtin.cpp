@@ -6,6 +6,7 @@
 #include "demo_nodes.hpp"
 #include "estimation_node.hpp"
 #include "excitation_node.hpp"
+#include "fault_detection_node.hpp"
 #include "mavstack/estimation/ekf_config.hpp"
 #include "mavstack/position_control/inversion_controller_config.hpp"
 #include "mavstack/rate_control/rate_controller_config.hpp"
@@ -31,6 +32,8 @@ void register_builtin_components(ComponentRegistry& registry) {
                &rate_control::load_rate_control_node_config, &rate_control::make_rate_control_node);
   registry.add("allocator", "control allocation, Eq. 17 (angular_accel_thrust -> rotor_command)",
                &allocation::load_allocation_node_config, &allocation::make_allocation_node);
+  registry.add("rotor_fault_detector", "rotor failure detection and isolation (imu, rotor_speeds, rotor_command -> rotor_failures)",
+               &fault_detection::load_fault_detection_node_config, &fault_detection::make_fault_detection_node);
   registry.add("trajectory_service", "minimum-derivative trajectory planning, Sec. IV (trajectory_request -> trajectory)",
                &trajectory::load_trajectory_service_config, &trajectory::make_trajectory_service_node);
   registry.add("plant", "multicopter plant simulator, lockstep or real time (rotor_command -> imu, pose, ...)",

@@ -1,4 +1,4 @@
-# Rotor fault detection and isolation (issue #20): pure core; the DDS node comes later.
+# Rotor fault detection and isolation (issue #20): the pure core and its DDS node (rotor_fault_detector).
 add_library(mavstack_fault_detection src/rotor_fdi.cpp)
 add_library(mavstack::fault_detection ALIAS mavstack_fault_detection)
 target_include_directories(mavstack_fault_detection PUBLIC include)
@@ -12,3 +12,10 @@ if(MAVSTACK_BUILD_TESTS)
     PRIVATE mavstack::fault_detection mavstack::sim mavstack::config mavstack::common GTest::gtest_main)
   gtest_discover_tests(fault_detection_test)
 endif()
+
+# DDS node (component "rotor_fault_detector").
+add_library(mavstack_fault_detection_node node/fault_detection_node.cpp)
+add_library(mavstack::fault_detection_node ALIAS mavstack_fault_detection_node)
+target_include_directories(mavstack_fault_detection_node PUBLIC node)
+target_link_libraries(mavstack_fault_detection_node
+  PUBLIC mavstack::runtime mavstack::fault_detection PRIVATE mavstack::dds mavstack::idl mavstack::common)

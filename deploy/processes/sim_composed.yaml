@@ -1,5 +1,7 @@
 # The whole stack flying the simulated FireFly, all in one process: plant, estimator, inversion controller,
-# rate loop, allocator, trajectory service (the paper's Fig. 3 system on one participant). Lockstep unless
+# rate loop, allocator, trajectory service (the paper's Fig. 3 system on one participant), and the rotor
+# fault detector, which tells the allocator a rotor it has isolated (in this process it sees every
+# sample of the lockstep chain in step). Lockstep unless
 # the deployment or scenario says `clock: realtime`.
 process:
   name: sim_composed
@@ -30,3 +32,7 @@ components:
     config:
       max_segments: 200
       geofence: {min: [-20, -20, 0], max: [20, 20, 10]}
+  - name: rotor_fault_detector
+    type: rotor_fault_detector
+    config:
+      vehicle: ../vehicles/firefly.yaml

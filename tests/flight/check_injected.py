@@ -6,8 +6,9 @@ into the stack's imu topic. Asserted on the recording alone (`mav report --json`
   - the flight holds its bounds per phase (PHASE=MAX_RMS[:MAX_MAX[:MAX_Z]] in metres, as check_fly.py) and
     the estimator's error stays inside its 3-sigma bound 99 % of the time (before, the far-future sample
     blinded the estimator for good);
-  - the estimator and the rate loop each count exactly one far-future IMU sample and one duplicate (or, if
-    the plant had moved on by then, reordered) IMU sample, and no component counts any other rejection.
+  - the estimator and the rate loop (and the rotor fault detector, where the deployment has one) each count
+    exactly one far-future IMU sample and one duplicate (or, if the plant had moved on by then, reordered)
+    IMU sample, and no component counts any other rejection.
 
 check_injected.py MAV INJECTOR SCENARIO DOMAIN OUT_DIR [--deploy FILE] PHASE=BOUNDS ..."""
 import json
@@ -19,7 +20,8 @@ import sys
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
 from checks import Checks, flight_options  # noqa: E402
 
-IMU_READERS = ("estimator", "rate_controller")
+IMU_READERS = ("estimator", "rate_controller", "rotor_fault_detector")
+OPTIONAL = ("rotor_fault_detector",)  # in the composed stack only
 
 
 def main():
@@ -70,7 +72,8 @@ def main():
     for name in IMU_READERS:
         c = components.get(name)
         if c is None:
-            check(False, f"{name}: no status in the recording")
+            if name not in OPTIONAL:
+                check(False, f"{name}: no status in the recording")
             continue
         n = c["counters"]
         check(n.get("imu_future") == 1 and n.get("imu_duplicate", 0) + n.get("imu_reordered", 0) == 1,

@@ -13,7 +13,6 @@ and once in the middle of the diagonal; `mav launch` respawns it each time. Asse
 
 check_kill.py MAV SCENARIO DOMAIN OUT_DIR COMPONENT [MAX_ERROR_M [TRACKING_M [MAX_RESPAWN_S]]]"""
 import json
-import math
 import os
 import signal
 import subprocess
@@ -22,7 +21,7 @@ import threading
 import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
-from checks import Checks  # noqa: E402
+from checks import Checks, tracking_errors  # noqa: E402
 
 # What each component publishes periodically, whose silence is the component's absence.
 OUTPUT = {"estimator": "mavstack/vehicle_state", "position_controller": "mavstack/rate_thrust_command",
@@ -130,13 +129,7 @@ def main():
               f"status of {component}: {len(writers)} writers ({killed + 1}); silent for {gone} s "
               f"(< {max_respawn + 0.5}, status every 0.5 s)")
 
-    # tracking.dat: t, reference (3), truth (3), ..., error truth - reference in columns 14-16.
-    errors = []
-    with open(os.path.join(report_dir, "tracking.dat")) as f:
-        for line in f:
-            v = line.split()
-            if len(v) >= 16:
-                errors.append((float(v[0]), math.sqrt(sum(float(x) ** 2 for x in v[13:16]))))
+    errors = tracking_errors(report_dir)
     worst = max(e for _, e in errors)
     check(len(errors) > 1000 and worst < max_error,
           f"largest tracking error {worst:.4f} m (< {max_error}) over {len(errors)} samples")

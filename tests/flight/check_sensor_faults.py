@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Sensor faults flown through (issue 20): FAULTY is tests/flight/sensor_clean.yaml with one fault, same seed,
 composed lockstep; CLEAN_DIR holds the clean flight's `mav report` (the ctest fixture flies it with
-`--clean`). Asserted on the recordings (report JSON and tracking.dat, error = truth - reference):
+`--clean`). Asserted on the recordings (report JSON and tracking.dat, error = truth - reference), in every flight
+that the rotor fault detector declares nothing, and:
   dropout   2 s without poses: the estimator publishes STATE_DEGRADED once, for the dropout less its pose
             timeout; its error at the end of the dropout is under 0.5 m, the estimate jumps by less than
             5 cm when poses return, and the tracking error stays under 0.5 m;
@@ -15,13 +16,12 @@ composed lockstep; CLEAN_DIR holds the clean flight's `mav report` (the ctest fi
 check_sensor_faults.py MAV --clean SCENARIO DOMAIN OUT_DIR
 check_sensor_faults.py MAV KIND SCENARIO DOMAIN OUT_DIR CLEAN_DIR"""
 import json
-import math
 import os
 import subprocess
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
-from checks import Checks  # noqa: E402
+from checks import Checks, tracking_errors  # noqa: E402
 
 
 def fly(mav, scenario, domain, out_dir, check):
@@ -39,17 +39,15 @@ def fly(mav, scenario, domain, out_dir, check):
     if not check(r.returncode == 0, "mav report"):
         print(r.stderr[-4000:])
         return None
-    return json.loads(r.stdout), tracking(report_dir)
+    report = json.loads(r.stdout)
+    # The composed stack's rotor fault detector: no rotor has failed, none may be declared.
+    detections = counter(report, "rotor_fault_detector", "detections")
+    check(detections == 0, f"no false rotor failure: rotor_fault_detector detections {detections} (0)")
+    return report, tracking(report_dir)
 
 
 def tracking(report_dir):
-    errors = {}
-    with open(os.path.join(report_dir, "tracking.dat")) as f:
-        for line in f:
-            v = line.split()
-            if len(v) >= 16:
-                errors[round(float(v[0]), 3)] = math.sqrt(sum(float(x) ** 2 for x in v[13:16]))
-    return errors
+    return {round(t, 3): e for t, e in tracking_errors(report_dir)}
 
 
 def counter(report, component, name):

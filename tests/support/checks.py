@@ -3,6 +3,8 @@
     checks = Checks()
     checks.check(ok, "what was checked")
     return checks.finish()   # prints the totals, 1 on any failure, else 0"""
+import math
+import os
 
 
 class Checks:
@@ -47,3 +49,14 @@ def flight_options(args):
         bounds[name] = parts[:3]
     return extra, bounds
 
+
+def tracking_errors(report_dir):
+    """[(t, |truth - reference|)] from the tracking.dat of `mav report --out REPORT_DIR`: t, reference (3),
+    truth (3), ..., the error truth - reference in columns 14-16."""
+    errors = []
+    with open(os.path.join(report_dir, "tracking.dat")) as f:
+        for line in f:
+            v = line.split()
+            if len(v) >= 16:
+                errors.append((float(v[0]), math.sqrt(sum(float(x) ** 2 for x in v[13:16]))))
+    return errors
