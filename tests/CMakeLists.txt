@@ -306,7 +306,7 @@ foreach(kind dropout spike outliers late)
 endforeach()
 # Rotors lost in flight (issue 20): the composed stack's rotor fault detector isolates each, the allocator
 # takes it out of A, and the vehicle flies on and lands (tests/flight/check_rotor_loss.py: ROTORS LOSS_S).
-foreach(spec "hover;187;0;9.0" "fast;188;1;10.5" "octo;189;0,3;9.0,9.5" "hexa_plus;190;0;9.0")
+foreach(spec "hover;187;0;9.0" "fast;188;1;10.5" "octo;189;0,3;9.0,9.5" "hexa_plus;190;0;9.0" "motor_stop;191;2;9.0")
   list(GET spec 0 name)
   list(GET spec 1 domain)
   list(GET spec 2 rotors)

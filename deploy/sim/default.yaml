@@ -37,7 +37,8 @@ sensors:
   ground_truth:
     rate_hz: 1000                # sample rate (Hz)
 faults:                          # each list optional, times in simulated seconds from start
-  rotor_loss: []                 # [{time (s), rotor_index (0-based), thrust_fraction (0..1, default 0)}]
+  rotor_loss: []                 # [{time (s), rotor_index (0-based), thrust_fraction (0..1, default 0)}]: the motor spins on
+  motor_stop: []                 # [{time (s), rotor_index (0-based)}]: the motor ignores commands and spins down
   pose_dropout: []               # [{start (s), duration (s)}]: no pose valid in [start, start + duration)
   imu_spike: []                  # [{time (s), gyro: [x, y, z] (rad/s), accel: [x, y, z] (m/s^2)}], added once
   pose_outliers:                 # a random fraction of the poses off by min..max m in a random direction

@@ -177,8 +177,10 @@ class PlantNode : public runtime::Component {
     }
     for (const FaultEvent& f : out.faults) {
       ++faults_;
-      log::warn(name_, "fault at t = " + std::to_string(static_cast<double>(f.stamp_ns) * 1e-9) + " s: kind " +
-                           std::to_string(static_cast<int>(f.kind)) +
+      static constexpr const char* kKinds[] = {"rotor_loss", "motor_stop", "pose_dropout begins", "pose_dropout ends",
+                                               "imu_spike"};
+      log::warn(name_, "fault at t = " + std::to_string(static_cast<double>(f.stamp_ns) * 1e-9) + " s: " +
+                           kKinds[static_cast<int>(f.kind)] +
                            (f.rotor_index >= 0 ? ", rotor " + std::to_string(f.rotor_index + 1) : std::string()));
     }
   }

@@ -171,6 +171,12 @@ Plant::Plant(PlantModel model, const SimConfig& config)
     faults_.push_back({to_grid_ns(f.time_s, substep_ns_), FaultEvent::Kind::kRotorLoss,
                        f.rotor_index, f.thrust_fraction});
   }
+  for (const MotorStopFault& f : config.faults.motor_stops) {
+    require(f.rotor_index >= 0 && f.rotor_index < n,
+            "faults.motor_stop: rotor_index " + std::to_string(f.rotor_index) + " out of range for " +
+                std::to_string(n) + " rotors");
+    faults_.push_back({to_grid_ns(f.time_s, substep_ns_), FaultEvent::Kind::kMotorStop, f.rotor_index, 0.0});
+  }
   for (const PoseDropoutFault& f : config.faults.pose_dropouts) {
     require(f.start_s >= 0.0 && f.duration_s > 0.0, "faults.pose_dropout: bad start or duration");
     faults_.push_back(
@@ -303,7 +309,7 @@ void Plant::step(std::uint64_t dt_ns, const RotorCommand& command, StepOutputs* 
   bool invalid = false;
   for (int i = 0; i < rotor_count(); ++i) {
     const double n = command.speed_rad_s[i];
-    if (!command.armed) {
+    if (!command.armed || motor_stopped_[static_cast<std::size_t>(i)]) {
       rotor_target_[i] = 0.0;
     } else if (!std::isfinite(n)) {
       invalid = true;  // documented fallback: keep this rotor's previous target
@@ -338,6 +344,10 @@ void Plant::apply_due_faults(StepOutputs* outputs) {
         thrust_gain_[static_cast<std::size_t>(f.rotor_index)] =
             f.thrust_fraction *
             model_.rotors[static_cast<std::size_t>(f.rotor_index)].force_constant;
+        break;
+      case FaultEvent::Kind::kMotorStop:
+        motor_stopped_[static_cast<std::size_t>(f.rotor_index)] = true;
+        rotor_target_[f.rotor_index] = 0.0;
         break;
       case FaultEvent::Kind::kPoseDropoutBegin:
         ++pose_dropouts_active_;

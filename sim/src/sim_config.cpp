@@ -154,7 +154,17 @@ void for_each_in(const ConfigNode& node, const std::string& key, Read read) {
 }
 
 void read_faults(const ConfigNode& node, FaultSchedule* f) {
-  node.reject_unknown_keys({"rotor_loss", "pose_dropout", "imu_spike", "pose_outliers"});
+  node.reject_unknown_keys({"rotor_loss", "motor_stop", "pose_dropout", "imu_spike", "pose_outliers"});
+  for_each_in(node, "motor_stop", [f](const ConfigNode& item) {
+    item.reject_unknown_keys({"time", "rotor_index"});
+    MotorStopFault fault;
+    fault.time_s = item.read_required<double>("time");
+    fault.rotor_index = item.read_required<int>("rotor_index");
+    item.check(fault.time_s >= 0.0, "time", "must be >= 0");
+    item.check(fault.rotor_index >= 0 && fault.rotor_index < kMaxRotors, "rotor_index",
+               "must be in 0.." + std::to_string(kMaxRotors - 1));
+    f->motor_stops.push_back(fault);
+  });
   if (node.has("pose_outliers")) {
     const ConfigNode o = node.child("pose_outliers");
     o.reject_unknown_keys({"fraction", "min", "max"});

@@ -51,6 +51,38 @@ TEST(PlantFaults, RotorLossTakesEffectAtScheduledTime) {
   EXPECT_GT(w.z(), 0.0);
 }
 
+// A motor stopping at 1 s in hover: from then on it ignores its commands and spins down as the motor lag
+// says, n(t) = n_h exp(-(t - 1) / tau_down) (the RK4 substeps integrate the lag exactly at the substep
+// grid); the other rotors keep following the command, and the event is reported once.
+TEST(PlantFaults, MotorStopSpinsTheRotorDownWithTheMotorLag) {
+  const PlantModel model = test::firefly_model();
+  const double n_h = test::hover_speed(model);
+  SimConfig config = test::quiet_config();
+  config.faults.motor_stops.push_back({1.0, 2});
+  Plant plant(model, config);
+  plant.set_state(test::airborne_state(Eigen::Vector3d(0.0, 0.0, 10.0), n_h));
+  StepOutputs out;
+  int events = 0;
+  const double tau = model.motor_time_constant_down_s;
+  for (int k = 1; k <= 1100; ++k) {
+    plant.step(kMs, test::uniform_command(n_h + 50.0 * (k > 1050)), &out);  // a step up late: ignored by rotor 2
+    for (const FaultEvent& f : out.faults) {
+      events += f.kind == FaultEvent::Kind::kMotorStop && f.rotor_index == 2 && f.stamp_ns == 1000 * kMs;
+    }
+    const double t = static_cast<double>(k) * 1e-3;
+    const double n2 = plant.state().rotor_speed_rad_s[2];
+    if (t < 1.0) {
+      EXPECT_NEAR(n2, n_h, 1e-9) << k;
+    } else if (k <= 1050) {
+      EXPECT_NEAR(n2, n_h * std::exp(-(t - 1.0) / tau), 1e-6 * n_h) << k;
+      EXPECT_NEAR(plant.state().rotor_speed_rad_s[0], n_h, 1e-9) << k;
+    }
+  }
+  EXPECT_EQ(events, 1);
+  EXPECT_LT(plant.state().rotor_speed_rad_s[2], n_h * std::exp(-0.1 / tau) + 1e-6);
+  EXPECT_GT(plant.state().rotor_speed_rad_s[0], n_h + 1.0);  // the others took the step
+}
+
 // A dropout over [2.0, 2.5) s suppresses the 10 poses valid then, with begin and end events.
 TEST(PlantFaults, PoseDropoutSuppressesPosesInWindow) {
   const PlantModel model = test::firefly_model();

@@ -69,10 +69,10 @@ struct GroundTruth {
 };
 
 struct FaultEvent {
-  enum class Kind { kRotorLoss, kPoseDropoutBegin, kPoseDropoutEnd, kImuSpike };
+  enum class Kind { kRotorLoss, kMotorStop, kPoseDropoutBegin, kPoseDropoutEnd, kImuSpike };
   std::uint64_t stamp_ns;  // grid time at which it took effect
   Kind kind;
-  int rotor_index;         // kRotorLoss only, else -1
+  int rotor_index;         // kRotorLoss, kMotorStop, else -1
   double thrust_fraction;  // kRotorLoss only
 };
 
@@ -194,6 +194,7 @@ class Plant {
   double decay_half_up_, decay_full_up_, decay_half_down_, decay_full_down_;
   RotorVector rotor_target_;
   RotorVector thrust_fraction_;
+  std::array<bool, kMaxRotors> motor_stopped_{};  // motor_stop faults: commands ignored, target 0
   // Rotor table for wrench(): hub position (m), thrust_fraction * k_n, -spin * k_m.
   std::array<double, kMaxRotors> rotor_x_{}, rotor_y_{}, rotor_z_{}, thrust_gain_{}, yaw_gain_{};
 

@@ -59,6 +59,13 @@ struct RotorLossFault {
   double thrust_fraction{0.0};  // 0 = lost, 1 = healthy; scales F and M of that rotor
 };
 
+// A motor that stops (an ESC or motor failure): from `time` on it ignores its commands and spins down
+// with time_constant_down; the measured speed shows it (unlike rotor_loss, where it keeps spinning).
+struct MotorStopFault {
+  double time_s{0.0};
+  int rotor_index{0};  // 0-based
+};
+
 struct PoseDropoutFault {
   double start_s{0.0};
   double duration_s{0.0};  // no pose valid in [start, start + duration)
@@ -80,6 +87,7 @@ struct PoseOutlierFault {
 
 struct FaultSchedule {
   std::vector<RotorLossFault> rotor_losses;
+  std::vector<MotorStopFault> motor_stops;
   std::vector<PoseDropoutFault> pose_dropouts;
   std::vector<ImuSpikeFault> imu_spikes;
   PoseOutlierFault pose_outliers;
