@@ -155,16 +155,6 @@ void for_each_in(const ConfigNode& node, const std::string& key, Read read) {
 
 void read_faults(const ConfigNode& node, FaultSchedule* f) {
   node.reject_unknown_keys({"rotor_loss", "motor_stop", "pose_dropout", "imu_spike", "pose_outliers"});
-  for_each_in(node, "motor_stop", [f](const ConfigNode& item) {
-    item.reject_unknown_keys({"time", "rotor_index"});
-    MotorStopFault fault;
-    fault.time_s = item.read_required<double>("time");
-    fault.rotor_index = item.read_required<int>("rotor_index");
-    item.check(fault.time_s >= 0.0, "time", "must be >= 0");
-    item.check(fault.rotor_index >= 0 && fault.rotor_index < kMaxRotors, "rotor_index",
-               "must be in 0.." + std::to_string(kMaxRotors - 1));
-    f->motor_stops.push_back(fault);
-  });
   if (node.has("pose_outliers")) {
     const ConfigNode o = node.child("pose_outliers");
     o.reject_unknown_keys({"fraction", "min", "max"});
@@ -173,18 +163,28 @@ void read_faults(const ConfigNode& node, FaultSchedule* f) {
     o.read_optional_in_range("max", &f->pose_outliers.max_m, 0.0, 100.0, "m");
     o.check(f->pose_outliers.min_m <= f->pose_outliers.max_m, "max", "must be >= min");
   }
-  for_each_in(node, "rotor_loss", [f](const ConfigNode& item) {
+  // A rotor fault's time and rotor, checked as every fault kind on one rotor needs them.
+  const auto rotor_fault = [](const ConfigNode& item, double* time_s, int* rotor_index) {
+    *time_s = item.read_required<double>("time");
+    *rotor_index = item.read_required<int>("rotor_index");
+    item.check(*time_s >= 0.0, "time", "must be >= 0");
+    item.check(*rotor_index >= 0 && *rotor_index < kMaxRotors, "rotor_index",
+               "must be in 0.." + std::to_string(kMaxRotors - 1));
+  };
+  for_each_in(node, "rotor_loss", [f, &rotor_fault](const ConfigNode& item) {
     item.reject_unknown_keys({"time", "rotor_index", "thrust_fraction"});
     RotorLossFault fault;
-    fault.time_s = item.read_required<double>("time");
-    fault.rotor_index = item.read_required<int>("rotor_index");
+    rotor_fault(item, &fault.time_s, &fault.rotor_index);
     item.read_optional("thrust_fraction", &fault.thrust_fraction);
-    item.check(fault.time_s >= 0.0, "time", "must be >= 0");
-    item.check(fault.rotor_index >= 0 && fault.rotor_index < kMaxRotors, "rotor_index",
-               "must be in 0.." + std::to_string(kMaxRotors - 1));
     item.check(fault.thrust_fraction >= 0.0 && fault.thrust_fraction <= 1.0, "thrust_fraction",
                "must be in [0, 1]");
     f->rotor_losses.push_back(fault);
+  });
+  for_each_in(node, "motor_stop", [f, &rotor_fault](const ConfigNode& item) {
+    item.reject_unknown_keys({"time", "rotor_index"});
+    MotorStopFault fault;
+    rotor_fault(item, &fault.time_s, &fault.rotor_index);
+    f->motor_stops.push_back(fault);
   });
   for_each_in(node, "pose_dropout", [f](const ConfigNode& item) {
     item.reject_unknown_keys({"start", "duration"});

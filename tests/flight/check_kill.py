@@ -21,7 +21,7 @@ import threading
 import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
-from checks import Checks, tracking_errors  # noqa: E402
+from checks import Checks, numbers, tracking_errors  # noqa: E402
 
 # What each component publishes periodically, whose silence is the component's absence.
 OUTPUT = {"estimator": "mavstack/vehicle_state", "position_controller": "mavstack/rate_thrust_command",
@@ -49,9 +49,7 @@ def process_of(component):
 
 def main():
     mav, scenario, domain, out_dir, component = sys.argv[1:6]
-    max_error = float(sys.argv[6]) if len(sys.argv) > 6 else 0.30
-    tracking = float(sys.argv[7]) if len(sys.argv) > 7 else 0.10
-    max_respawn = float(sys.argv[8]) if len(sys.argv) > 8 else 2.0
+    max_error, tracking, max_respawn = numbers(sys.argv[6:], [0.30, 0.10, 2.0])
     checks = Checks()
     check = checks.check
     os.makedirs(out_dir, exist_ok=True)

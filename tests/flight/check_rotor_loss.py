@@ -19,7 +19,7 @@ import subprocess
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
-from checks import Checks, tracking_errors  # noqa: E402
+from checks import Checks, numbers, tracking_errors  # noqa: E402
 
 
 def main():
@@ -27,9 +27,7 @@ def main():
     rotors = [int(r) for r in sys.argv[5].split(",")]
     losses = [float(t) for t in sys.argv[6].split(",")]
     loss_s = min(losses)
-    max_detect = float(sys.argv[7]) if len(sys.argv) > 7 else 0.1
-    max_error = float(sys.argv[8]) if len(sys.argv) > 8 else 0.2
-    max_rms = float(sys.argv[9]) if len(sys.argv) > 9 else 0.05
+    max_detect, max_error, max_rms = numbers(sys.argv[7:], [0.1, 0.2, 0.05])
     checks = Checks()
     check = checks.check
     os.makedirs(out_dir, exist_ok=True)

@@ -60,3 +60,8 @@ def tracking_errors(report_dir):
             if len(v) >= 16:
                 errors.append((float(v[0]), math.sqrt(sum(float(x) ** 2 for x in v[13:16]))))
     return errors
+
+
+def numbers(args, defaults):
+    """Optional trailing arguments of a checker: args[i] as a float where given, else defaults[i]."""
+    return [float(args[i]) if i < len(args) else d for i, d in enumerate(defaults)]
