@@ -4,8 +4,8 @@ SCENARIO (tests/flight/realtime_kill.yaml), COMPONENT's process is killed once i
 and once in the middle of the diagonal; `mav launch` respawns it each time. Asserted on the recording
 (`mav report --json` and its tracking.dat) and mav fly's result:
   - the flight completes (every phase), and mav launch restarted the process exactly twice;
-  - the component's output stops and comes back twice: two outages of its topic, each a writer restart,
-    shorter than MAX_RESPAWN_S (the time to respawn, printed); for the trajectory service, which
+  - the component's output stops and comes back twice: two writer restarts of its topic, and every
+    outage of it shorter than MAX_RESPAWN_S (the time to respawn, printed); for the trajectory service, which
     publishes only on request, its status does (two new status writers);
   - the vehicle stays within MAX_ERROR_M of its reference during the whole flight, and is tracking again
     (error under TRACKING_M) from 2 s after each outage;
@@ -114,8 +114,10 @@ def main():
         outages = [o for t in rows for o in t["outages"]]
         gone = [round(b - a, 3) for a, b in outages]
         lives = sum(t["writer_restarts"] for t in rows)
-        check(len(outages) == killed and lives == killed and all(g < max_respawn for g in gone),
-              f"{topic}: {len(outages)} outages, {lives} writer restarts ({killed}); time to respawn "
+        # A respawned writer may stutter once more while its inputs are rediscovered (seen: 0.33 s): every
+        # silence counts against the bound, the kills are the writer restarts.
+        check(len(outages) >= killed and lives == killed and all(g < max_respawn for g in gone),
+              f"{topic}: {len(outages)} outages (>= {killed}), {lives} writer restarts ({killed}); silent for "
               f"{gone} s (< {max_respawn})")
         ends = [b for _, b in outages]
     else:
