@@ -119,7 +119,15 @@ def main():
         check(len(outages) >= killed and lives == killed and all(g < max_respawn for g in gone),
               f"{topic}: {len(outages)} outages (>= {killed}), {lives} writer restarts ({killed}); silent for "
               f"{gone} s (< {max_respawn})")
-        ends = [b for _, b in outages]
+        # One episode per kill: outages less than 2 s apart are one respawn (its stutter included).
+        episodes = []
+        for a, b in sorted(outages):
+            if episodes and a - episodes[-1][1] < 2.0:
+                episodes[-1][1] = b
+            else:
+                episodes.append([a, b])
+        check(len(episodes) == killed, f"{len(episodes)} respawn episodes ({killed}): {episodes}")
+        ends = [b for _, b in episodes]
     else:
         writers = [t for t in report["topics"] if t["topic"] == "mavstack/status" and t["writer"] == component]
         writers.sort(key=lambda t: t["first_stamp_s"])
@@ -133,8 +141,11 @@ def main():
     worst = max(e for _, e in errors)
     check(len(errors) > 1000 and worst < max_error,
           f"largest tracking error {worst:.4f} m (< {max_error}) over {len(errors)} samples")
+    # Each respawn's window: from 2 s after it to the next outage (the next kill), or the end of the flight.
+    starts = [a for a, _ in episodes] if topic else []
     for end in ends:
-        after = [e for t, e in errors if t >= end + 2.0]
+        until = min([a for a in starts if a > end] + [float("inf")])
+        after = [e for t, e in errors if end + 2.0 <= t < until]
         late = max(after) if after else float("inf")
         check(late < tracking, f"tracking again 2 s after the respawn at {end:.3f} s: error up to {late:.4f} m "
               f"(< {tracking})")
