@@ -53,8 +53,7 @@ class FaultDetectionNode : public runtime::Component {
  public:
   FaultDetectionNode(const runtime::ComponentContext& ctx, const FaultDetectionNodeConfig& config)
       : name_(ctx.instance_name),
-        allocator_(allocation::make_allocator(config.setup)),
-        core_(allocator_, config.setup.vehicle, config.detector),
+        core_(allocation::make_allocator(config.setup), config.setup.vehicle, config.detector),  // copies A, k
         failures_writer_(ctx.participant, "rotor_failures"),
         command_reader_(ctx.participant, "rotor_command",
                         [this](const msg::RotorCommand& c, const dds::SampleInfo&) {
@@ -115,7 +114,6 @@ class FaultDetectionNode : public runtime::Component {
   }
 
   std::string name_;
-  allocation::Allocator allocator_;
   mutable std::mutex mutex_;  // the three readers' threads share the core
   RotorFdi core_;
   std::string message_;
